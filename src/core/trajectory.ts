@@ -1,0 +1,103 @@
+/**
+ * A solved trajectory: named channels that can be read at any time t (dense output), so the clock and the
+ * scrubber only look values up ("solve, then scrub").
+ */
+import type { OdeSolution, SolveStats } from '../solvers/ode-types.ts';
+
+export interface ChannelDesc {
+  key: string;
+  label: string;
+  /** Plain-Unicode symbol, e.g. "x", "θ₁". */
+  symbol: string;
+  unit: string;
+}
+
+/** Channel values at one instant; `t` is always present. */
+export type Frame = Readonly<Record<string, number>> & { readonly t: number };
+
+export interface Trajectory {
+  readonly t0: number;
+  /** The requested end time. */
+  readonly tEnd: number;
+  /** The last time solved (tEnd unless truncated). */
+  readonly tReached: number;
+  /** false, or a plain-language reason the solve stopped early. */
+  readonly truncated: false | string;
+  readonly channels: readonly string[];
+  readonly stats?: SolveStats;
+  /** Every channel at t (t clamped to [t0, tReached]). */
+  at(t: number): Frame;
+}
+
+/** Maps an ODE state to channel values (in `channels` order). */
+export type ChannelMap = (t: number, y: Float64Array, out: number[], segment: number) => void;
+
+/**
+ * Wrap an ODE solution as a Trajectory. `segmentOf(t)` tells which breakpoint interval t lies in, so that a
+ * channel with a jump (a rectangular load) is right-continuous, like the force itself.
+ */
+export function fromOde(
+  sol: OdeSolution,
+  channels: readonly string[],
+  map: ChannelMap,
+  segmentOf: (t: number) => number = () => 0,
+  truncated: false | string = sol.truncated,
+): Trajectory {
+  const y = new Float64Array(sol.dimension);
+  const vals: number[] = new Array(channels.length).fill(0);
+  return {
+    t0: sol.t0,
+    tEnd: sol.tEnd,
+    tReached: sol.tReached,
+    truncated,
+    channels,
+    stats: sol.stats,
+    at(t: number): Frame {
+      const tc = Math.min(Math.max(t, sol.t0), sol.tReached);
+      sol.at(tc, y);
+      map(tc, y, vals, segmentOf(tc));
+      const f: Record<string, number> = { t: tc };
+      for (let i = 0; i < channels.length; i++) f[channels[i]] = vals[i];
+      return f as Frame;
+    },
+  };
+}
+
+/** A trajectory given by a closed-form function of t (e.g. a beam mode oscillating). */
+export function fromFunction(
+  tEnd: number,
+  channels: readonly string[],
+  fn: (t: number, out: number[]) => void,
+): Trajectory {
+  const vals: number[] = new Array(channels.length).fill(0);
+  return {
+    t0: 0,
+    tEnd,
+    tReached: tEnd,
+    truncated: false,
+    channels,
+    at(t: number): Frame {
+      const tc = Math.min(Math.max(t, 0), tEnd);
+      fn(tc, vals);
+      const f: Record<string, number> = { t: tc };
+      for (let i = 0; i < channels.length; i++) f[channels[i]] = vals[i];
+      return f as Frame;
+    },
+  };
+}
+
+/** Sample every channel on t_i = t0 + i·dt, i = 0 … ⌊(tEnd − t0)/dt + 1e-9⌋ (the CLI's grid). */
+export function sampleGrid(traj: Trajectory, dt: number, tEnd = traj.tEnd): { t: number[]; series: Record<string, number[]> } {
+  const n = Math.floor((tEnd - traj.t0) / dt + 1e-9);
+  const t: number[] = [];
+  const series: Record<string, number[]> = {};
+  for (const c of traj.channels) series[c] = [];
+  for (let i = 0; i <= n; i++) {
+    const ti = traj.t0 + i * dt;
+    if (ti > traj.tReached + 1e-12) break;
+    const f = traj.at(ti);
+    t.push(ti);
+    for (const c of traj.channels) series[c].push(f[c]);
+  }
+  return { t, series };
+}

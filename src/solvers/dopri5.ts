@@ -1,0 +1,234 @@
+/**
+ * Dormand–Prince 5(4) with FSAL, Hairer's error norm, PI step-size control, automatic initial step,
+ * breakpoints and the 4th-order continuous extension (dense output), after Hairer, Nørsett & Wanner,
+ * "Solving Ordinary Differential Equations I", §II.4–II.6 and the DOPRI5 code.
+ *
+ * Every accepted step stores five coefficient vectors, so the solution can be read at any t afterwards
+ * (solve, then scrub). Steps are capped deterministically: a solve that needs more returns what it has with
+ * a reason, the same on every machine.
+ */
+import type { OdeOptions, OdeSolution, Rhs, SolveStats } from './ode-types.ts';
+
+// Butcher tableau (Dormand & Prince 1980).
+const C2 = 1 / 5, C3 = 3 / 10, C4 = 4 / 5, C5 = 8 / 9;
+const A21 = 1 / 5;
+const A31 = 3 / 40, A32 = 9 / 40;
+const A41 = 44 / 45, A42 = -56 / 15, A43 = 32 / 9;
+const A51 = 19372 / 6561, A52 = -25360 / 2187, A53 = 64448 / 6561, A54 = -212 / 729;
+const A61 = 9017 / 3168, A62 = -355 / 33, A63 = 46732 / 5247, A64 = 49 / 176, A65 = -5103 / 18656;
+const A71 = 35 / 384, A73 = 500 / 1113, A74 = 125 / 192, A75 = -2187 / 6784, A76 = 11 / 84;
+// Error estimate: 5th minus embedded 4th-order weights.
+const E1 = 71 / 57600, E3 = -71 / 16695, E4 = 71 / 1920, E5 = -17253 / 339200, E6 = 22 / 525, E7 = -1 / 40;
+// Dense output (Shampine's 4th-order continuous extension, as in DOPRI5's CONTD5).
+const D1 = -12715105075 / 11282082432, D3 = 87487479700 / 32700410799, D4 = -10690763975 / 1880347072,
+  D5 = 701980252875 / 199316789632, D6 = -1453857185 / 822651844, D7 = 69997945 / 29380423;
+
+const UROUND = 2.220446049250313e-16;
+const SAFE = 0.9, FAC1 = 0.2, FAC2 = 10, BETA = 0.04;
+const EXPO1 = 0.2 - BETA * 0.75;
+
+export const DEFAULT_RTOL = 1e-10;
+export const DEFAULT_ATOL = 1e-12;
+export const DEFAULT_MAX_STEPS = 50_000;
+
+/** Growable store of accepted steps: start time, length and 5·n dense coefficients each. */
+class DenseStore {
+  ts = new Float64Array(64);
+  hs = new Float64Array(64);
+  coef: Float64Array;
+  count = 0;
+  constructor(readonly n: number) {
+    this.coef = new Float64Array(64 * 5 * n);
+  }
+  push(t: number, h: number): Float64Array {
+    if (this.count === this.ts.length) {
+      const cap = this.ts.length * 2;
+      const ts = new Float64Array(cap); ts.set(this.ts); this.ts = ts;
+      const hs = new Float64Array(cap); hs.set(this.hs); this.hs = hs;
+      const c = new Float64Array(cap * 5 * this.n); c.set(this.coef); this.coef = c;
+    }
+    this.ts[this.count] = t;
+    this.hs[this.count] = h;
+    const off = this.count * 5 * this.n;
+    this.count++;
+    return this.coef.subarray(off, off + 5 * this.n);
+  }
+  /** Index of the step containing t (the last step whose start is ≤ t). */
+  find(t: number): number {
+    let lo = 0, hi = this.count - 1;
+    while (lo < hi) {
+      const mid = (lo + hi + 1) >> 1;
+      if (this.ts[mid] <= t) lo = mid; else hi = mid - 1;
+    }
+    return lo;
+  }
+}
+
+function weightedRms(n: number, v: Float64Array, sk: Float64Array): number {
+  let s = 0;
+  for (let i = 0; i < n; i++) { const q = v[i] / sk[i]; s += q * q; }
+  return Math.sqrt(s / n);
+}
+
+/** Solve y' = f(t, y) from t0 to tEnd (tEnd > t0). */
+export function dopri5(f: Rhs, t0: number, y0: ArrayLike<number>, tEnd: number, opts: OdeOptions = {}): OdeSolution {
+  const n = y0.length;
+  const rtol = opts.rtol ?? DEFAULT_RTOL;
+  const atolIn = opts.atol ?? DEFAULT_ATOL;
+  const atol = new Float64Array(n);
+  for (let i = 0; i < n; i++) atol[i] = typeof atolIn === 'number' ? atolIn : atolIn[i];
+  const maxSteps = opts.maxSteps ?? DEFAULT_MAX_STEPS;
+  const hMax = Math.abs(opts.hMax ?? tEnd - t0);
+  const bps = (opts.breakpoints ?? []).filter((b) => b > t0 && b < tEnd);
+  const segEnds = [...bps, tEnd];
+
+  const store = new DenseStore(n);
+  const stats: SolveStats = { steps: 0, rejected: 0, evaluations: 0 };
+  const y = Float64Array.from(y0);
+  const y1 = new Float64Array(n), ys = new Float64Array(n), sk = new Float64Array(n), err = new Float64Array(n);
+  const k1 = new Float64Array(n), k2 = new Float64Array(n), k3 = new Float64Array(n), k4 = new Float64Array(n);
+  const k5 = new Float64Array(n), k6 = new Float64Array(n), k7 = new Float64Array(n);
+  let t = t0;
+  let truncated: false | string = false;
+  let h = opts.h0 ?? 0;
+  let facold = 1e-4;
+  let attempts = 0;
+
+  const rhs = (tt: number, yy: Float64Array, out: Float64Array, seg: number): void => {
+    stats.evaluations++;
+    f(tt, yy, out, seg);
+  };
+  const finite = (v: Float64Array): boolean => {
+    for (let i = 0; i < n; i++) if (!Number.isFinite(v[i])) return false;
+    return true;
+  };
+
+  if (!finite(y)) truncated = `non-finite initial state at t = ${t0}`;
+
+  outer: for (let seg = 0; seg < segEnds.length && !truncated; seg++) {
+    const tSegEnd = segEnds[seg];
+    rhs(t, y, k1, seg);
+    if (!finite(k1)) { truncated = `non-finite derivative at t = ${fmt(t)}`; break; }
+    if (h <= 0) h = initialStep(rhs, t, y, k1, tSegEnd - t, hMax, rtol, atol, seg, n);
+    let reject = false;
+    let last = false;
+    while (!last) {
+      if (attempts >= maxSteps) {
+        truncated = `step cap of ${maxSteps} steps reached at t = ${fmt(t)}`;
+        break outer;
+      }
+      if (0.1 * Math.abs(h) <= Math.abs(t) * UROUND * 10 || h < 1e-300) {
+        truncated = `step size underflow at t = ${fmt(t)} (the solution blows up)`;
+        break outer;
+      }
+      if (t + 1.01 * h - tSegEnd > 0) { h = tSegEnd - t; last = true; }
+      attempts++;
+      for (let i = 0; i < n; i++) ys[i] = y[i] + h * A21 * k1[i];
+      rhs(t + C2 * h, ys, k2, seg);
+      for (let i = 0; i < n; i++) ys[i] = y[i] + h * (A31 * k1[i] + A32 * k2[i]);
+      rhs(t + C3 * h, ys, k3, seg);
+      for (let i = 0; i < n; i++) ys[i] = y[i] + h * (A41 * k1[i] + A42 * k2[i] + A43 * k3[i]);
+      rhs(t + C4 * h, ys, k4, seg);
+      for (let i = 0; i < n; i++) ys[i] = y[i] + h * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i] + A54 * k4[i]);
+      rhs(t + C5 * h, ys, k5, seg);
+      for (let i = 0; i < n; i++) ys[i] = y[i] + h * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i] + A65 * k5[i]);
+      const tNew = last ? tSegEnd : t + h;
+      rhs(tNew, ys, k6, seg);
+      for (let i = 0; i < n; i++) y1[i] = y[i] + h * (A71 * k1[i] + A73 * k3[i] + A74 * k4[i] + A75 * k5[i] + A76 * k6[i]);
+      rhs(tNew, y1, k7, seg);
+      for (let i = 0; i < n; i++) {
+        err[i] = h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
+        sk[i] = atol[i] + rtol * Math.max(Math.abs(y[i]), Math.abs(y1[i]));
+      }
+      const e = weightedRms(n, err, sk);
+      if (!Number.isFinite(e) || !finite(k7)) {
+        // A non-finite stage: shrink hard and try again; the underflow test above ends a true blow-up.
+        stats.rejected++;
+        h *= 0.1;
+        last = false;
+        reject = true;
+        continue;
+      }
+      const fac11 = Math.pow(e, EXPO1);
+      let fac = fac11 / Math.pow(facold, BETA);
+      fac = Math.max(1 / FAC2, Math.min(1 / FAC1, fac / SAFE));
+      let hNew = h / fac;
+      if (e <= 1) {
+        facold = Math.max(e, 1e-4);
+        stats.steps++;
+        const c = store.push(t, h);
+        for (let i = 0; i < n; i++) {
+          const ydiff = y1[i] - y[i];
+          const bspl = h * k1[i] - ydiff;
+          c[i] = y[i];
+          c[n + i] = ydiff;
+          c[2 * n + i] = bspl;
+          c[3 * n + i] = ydiff - h * k7[i] - bspl;
+          c[4 * n + i] = h * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * k7[i]);
+        }
+        y.set(y1);
+        k1.set(k7); // FSAL
+        t = tNew;
+        if (Math.abs(hNew) > hMax) hNew = hMax;
+        if (reject) hNew = Math.min(Math.abs(hNew), Math.abs(h));
+        reject = false;
+        if (!last) h = hNew;
+      } else {
+        hNew = h / Math.min(1 / FAC1, fac11 / SAFE);
+        reject = true;
+        last = false;
+        if (stats.steps >= 1) stats.rejected++;
+        h = hNew;
+      }
+    }
+  }
+
+  const yEnd = Float64Array.from(y);
+  const tReached = t;
+  return {
+    dimension: n,
+    t0,
+    tEnd,
+    tReached,
+    truncated,
+    stats,
+    at(tq: number, out = new Float64Array(n)): Float64Array {
+      if (store.count === 0 || tq >= tReached) { out.set(yEnd); return out; }
+      const tc = Math.max(tq, t0);
+      const i = store.find(tc);
+      const s = (tc - store.ts[i]) / store.hs[i];
+      const s1 = 1 - s;
+      const off = i * 5 * n;
+      const c = store.coef;
+      for (let j = 0; j < n; j++) {
+        out[j] = c[off + j] + s * (c[off + n + j] + s1 * (c[off + 2 * n + j] + s * (c[off + 3 * n + j] + s1 * c[off + 4 * n + j])));
+      }
+      return out;
+    },
+  };
+}
+
+/** Hairer's HINIT: a first step from the size of y, f and an estimate of the second derivative. */
+function initialStep(
+  f: Rhs, t: number, y: Float64Array, f0: Float64Array, span: number, hMax: number,
+  rtol: number, atol: Float64Array, seg: number, n: number,
+): number {
+  const sk = new Float64Array(n), tmp = new Float64Array(n), f1 = new Float64Array(n);
+  for (let i = 0; i < n; i++) sk[i] = atol[i] + rtol * Math.abs(y[i]);
+  const d0 = weightedRms(n, y, sk);
+  const d1 = weightedRms(n, f0, sk);
+  let h = d0 <= 1e-10 || d1 <= 1e-10 ? 1e-6 : 0.01 * (d0 / d1);
+  h = Math.min(h, hMax, span);
+  for (let i = 0; i < n; i++) tmp[i] = y[i] + h * f0[i];
+  f(t + h, tmp, f1, seg);
+  for (let i = 0; i < n; i++) tmp[i] = (f1[i] - f0[i]) / h;
+  const d2 = weightedRms(n, tmp, sk);
+  const der = Math.max(Math.abs(d2), d1);
+  const h1 = der <= 1e-15 ? Math.max(1e-6, h * 1e-3) : Math.pow(0.01 / der, 1 / 5);
+  const h0 = Math.min(100 * h, h1, hMax, span);
+  return Number.isFinite(h0) && h0 > 0 ? h0 : Math.min(1e-6, span);
+}
+
+function fmt(t: number): string {
+  return Number(t.toPrecision(6)).toString();
+}
