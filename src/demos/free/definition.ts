@@ -1,0 +1,66 @@
+/** `free`: the pure definition (parameters, model binding, outputs) of the free-vibration demo. */
+import type { DemoModel } from '../../core/demo-model.ts';
+import { num as n } from '../../core/demo-model.ts';
+import { num } from '../../core/param-builders.ts';
+import type { Params } from '../../core/param.ts';
+import { integrate } from '../../models/integrate.ts';
+import { dampingCoefficient, freeRhs, naturalFrequency, regimeOf, type FreeParams } from '../../models/free-vibration.ts';
+
+function read(p: Params): FreeParams & { tEnd: number } {
+  return { m: n(p, 'm'), k: n(p, 'k'), zeta: n(p, 'zeta'), x0: n(p, 'x0'), v0: n(p, 'v0'), tEnd: n(p, 'tEnd') };
+}
+
+export const free: DemoModel = {
+  id: 'free',
+  title: 'Free vibration',
+  kind: 'time',
+  params: [
+    num('m', 'Mass', 'm', 'kg', [1, 20], 5, '(0, 1e6]', { step: 0.1 }),
+    num('k', 'Stiffness', 'k', 'N/m', [50, 1000], 200, '(0, 1e9]', { step: 1 }),
+    num('zeta', 'Damping ratio', 'ζ', '', [0, 2], 0.05, '[0, 100]', { step: 0.01 }),
+    num('x0', 'Initial displacement', 'x₀', 'm', [-0.1, 0.1], 0.05, '[-10, 10]', { step: 0.001 }),
+    num('v0', 'Initial velocity', 'v₀', 'm/s', [-1, 1], 0, '[-100, 100]', { step: 0.01 }),
+    num('tEnd', 'Duration', 't_end', 's', [1, 30], 5, '(0, 1000]', { step: 0.5 }),
+  ],
+  channels: [
+    { key: 'x', label: 'Displacement', symbol: 'x', unit: 'm' },
+    { key: 'v', label: 'Velocity', symbol: 'v', unit: 'm/s' },
+  ],
+  derived: [
+    { key: 'wn', label: 'Natural frequency', symbol: 'ωn', unit: 'rad/s' },
+    { key: 'fn', label: 'Natural frequency', symbol: 'fn', unit: 'Hz' },
+    { key: 'Tn', label: 'Natural period', symbol: 'Tn', unit: 's' },
+    { key: 'c', label: 'Damping coefficient', symbol: 'c', unit: 'N·s/m' },
+    { key: 'wd', label: 'Damped frequency', symbol: 'ωd', unit: 'rad/s' },
+    { key: 'regime', label: 'Regime', symbol: '', unit: '' },
+  ],
+  derive(p) {
+    const q = read(p);
+    const wn = naturalFrequency(q.k, q.m);
+    const notes: string[] = [];
+    let wd: number | null = null;
+    if (q.zeta < 1) wd = wn * Math.sqrt(1 - q.zeta * q.zeta);
+    else notes.push('ωd does not exist for ζ ≥ 1: the mass returns to rest without oscillating.');
+    return {
+      values: {
+        wn,
+        fn: wn / (2 * Math.PI),
+        Tn: (2 * Math.PI) / wn,
+        c: dampingCoefficient(q.zeta, q.k, q.m),
+        wd,
+        regime: regimeOf(q.zeta),
+      },
+      notes,
+    };
+  },
+  solve(p) {
+    const q = read(p);
+    const wn = naturalFrequency(q.k, q.m);
+    const amp = Math.max(Math.abs(q.x0), Math.abs(q.v0) / wn) || 1;
+    return integrate(
+      { rhs: freeRhs(q), y0: [q.x0, q.v0], tEnd: q.tEnd, scale: [amp, amp * wn], shortestPeriod: (2 * Math.PI) / wn },
+      ['x', 'v'],
+      (_t, y, out) => { out[0] = y[0]; out[1] = y[1]; },
+    );
+  },
+};

@@ -1,0 +1,12 @@
+/**
+ * Every demo, in gallery order. The gallery, the pages, the CLI and the generated tests read this list:
+ * adding a demo is one folder under src/demos, one page and one line here.
+ */
+import type { DemoModel } from '../core/demo-model.ts';
+import { free } from './free/definition.ts';
+
+export const demos: readonly DemoModel[] = [free];
+
+export function findDemo(id: string): DemoModel | undefined {
+  return demos.find((d) => d.id === id);
+}

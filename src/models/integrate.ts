@@ -1,0 +1,65 @@
+/**
+ * The one way models turn a first-order system into a Trajectory: our Dormand–Prince integrator with the
+ * spec's default tolerances, absolute tolerances scaled to the problem, breakpoints, and a plain-language
+ * notice when the deterministic step cap stops a solve early.
+ */
+import { dopri5, DEFAULT_ATOL, DEFAULT_RTOL } from '../solvers/dopri5.ts';
+import type { Rhs } from '../solvers/ode-types.ts';
+import { fromOde, type ChannelMap, type Trajectory } from '../core/trajectory.ts';
+
+export interface TimeSystem {
+  rhs: Rhs;
+  y0: ArrayLike<number>;
+  tEnd: number;
+  /** Typical magnitude of each state component; atol_i = 1e-12 · scale_i. */
+  scale: ArrayLike<number>;
+  /** Sorted times in (0, tEnd) where the forcing has a corner or a jump. */
+  breakpoints?: readonly number[];
+  /** The shortest natural period (s), to say in the notice how many oscillations a truncated solve needed. */
+  shortestPeriod?: number;
+  maxSteps?: number;
+}
+
+/** The largest number of integrator steps one solve may take (about 20 ms and 10 MB at most). */
+export const STEP_CAP = 50_000;
+
+export function integrate(sys: TimeSystem, channels: readonly string[], map: ChannelMap): Trajectory {
+  const n = sys.y0.length;
+  const atol = new Float64Array(n);
+  for (let i = 0; i < n; i++) {
+    const s = Math.abs(sys.scale[i]);
+    atol[i] = DEFAULT_ATOL * (Number.isFinite(s) && s > 0 ? s : 1);
+  }
+  const bps = sys.breakpoints ?? [];
+  const sol = dopri5(sys.rhs, 0, sys.y0, sys.tEnd, {
+    rtol: DEFAULT_RTOL,
+    atol,
+    breakpoints: bps,
+    maxSteps: sys.maxSteps ?? STEP_CAP,
+  });
+  const segmentOf = (t: number): number => {
+    let s = 0;
+    while (s < bps.length && t >= bps[s]) s++;
+    return s;
+  };
+  return fromOde(sol, channels, map, segmentOf, sol.truncated ? truncationNotice(sol.truncated, sol.tReached, sys) : false);
+}
+
+export function truncationNotice(reason: string, tReached: number, sys: Pick<TimeSystem, 'tEnd' | 'shortestPeriod'>): string {
+  const shown = `showing the first ${round(tReached)} s of ${round(sys.tEnd)} s`;
+  if (reason.startsWith('step cap') && sys.shortestPeriod && Number.isFinite(sys.shortestPeriod)) {
+    const cycles = sys.tEnd / sys.shortestPeriod;
+    return `This combination needs about ${roundCount(cycles)} oscillations in the time shown, more than one solve is allowed to compute; ${shown}. Shorten the duration or lower the frequency.`;
+  }
+  if (reason.startsWith('step cap')) return `The solve needed more than ${STEP_CAP} steps; ${shown}.`;
+  return `The solution stopped (${reason}); ${shown}.`;
+}
+
+function round(x: number): string {
+  return String(Number(x.toPrecision(3)));
+}
+
+function roundCount(x: number): string {
+  if (x < 1e4) return String(Math.round(x));
+  return Number(x.toPrecision(2)).toLocaleString('en-US');
+}
