@@ -4,6 +4,7 @@
  */
 import type { ParamDesc, Params } from './param.ts';
 import type { ChannelDesc, Trajectory } from './trajectory.ts';
+import type { DemoText } from './demo-text.ts';
 
 /** A derived quantity: a readout on the page and an entry in the CLI's "derived". */
 export interface DerivedDesc {
@@ -51,6 +52,8 @@ export interface DemoModel {
   channels: readonly ChannelDesc[];
   derived: readonly DerivedDesc[];
   presets?: readonly Preset[];
+  /** Page text (equations, About this model, gallery card); rendered at build time. */
+  text?: DemoText;
   /** Rules between parameters (e.g. a ≤ L): the adjusted values and a notice for each change. */
   reconcile?(p: Params): Reconciled;
   derive(p: Params): Derived;

@@ -4,6 +4,7 @@ import { num as n } from '../../core/demo-model.ts';
 import { num } from '../../core/param-builders.ts';
 import type { Params } from '../../core/param.ts';
 import { integrate } from '../../models/integrate.ts';
+import { freeText } from './text.ts';
 import { dampingCoefficient, freeRhs, naturalFrequency, regimeOf, type FreeParams } from '../../models/free-vibration.ts';
 
 function read(p: Params): FreeParams & { tEnd: number } {
@@ -14,6 +15,7 @@ export const free: DemoModel = {
   id: 'free',
   title: 'Free vibration',
   kind: 'time',
+  text: freeText,
   params: [
     num('m', 'Mass', 'm', 'kg', [1, 20], 5, '(0, 1e6]', { step: 0.1 }),
     num('k', 'Stiffness', 'k', 'N/m', [50, 1000], 200, '(0, 1e9]', { step: 1 }),

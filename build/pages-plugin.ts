@@ -1,0 +1,47 @@
+/**
+ * Fills each page's placeholders at build (and dev) time from the demo registry: the site chrome, the demo's
+ * static text with KaTeX rendered, the gallery cards, and (build only) the Content-Security-Policy.
+ */
+import type { Plugin } from 'vite';
+import { basename } from 'node:path';
+import { demos, findDemo } from '../src/demos/registry.ts';
+import { demoBody, galleryBody, headExtras } from './templates.ts';
+
+export function pagesPlugin(): Plugin {
+  let isBuild = false;
+  return {
+    name: 'vl-pages',
+    configResolved(c) {
+      isBuild = c.command === 'build';
+    },
+    transformIndexHtml: {
+      order: 'pre',
+      handler(html, ctx) {
+        const page = basename(ctx.filename, '.html');
+        const model = page === 'index' ? undefined : findDemo(page);
+        if (page !== 'index' && !model) throw new Error(`page ${page}.html has no demo in src/demos/registry.ts`);
+        const body = model ? demoBody(model) : galleryBody(demos);
+        return html
+          .replace('<!--vl:head-->', headExtras(model, isBuild))
+          .replace('<!--vl:page-->', body);
+      },
+    },
+  };
+}
+
+/**
+ * file:// pages refuse module scripts and crossorigin stylesheets: the build's pages load one classic
+ * deferred IIFE script instead (build only: the dev server needs modules).
+ */
+export function classicScriptsPlugin(): Plugin {
+  return {
+    name: 'vl-classic-scripts',
+    apply: 'build',
+    transformIndexHtml: {
+      order: 'post',
+      handler(html) {
+        return html.replace(/<script type="module" crossorigin/g, '<script defer').replace(/<script type="module"/g, '<script defer').replace(/ crossorigin/g, '');
+      },
+    },
+  };
+}

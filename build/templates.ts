@@ -1,0 +1,111 @@
+/** Static HTML of the site chrome, the demo pages and the gallery, rendered at build time. */
+import type { DemoModel } from '../src/core/demo-model.ts';
+import { CATEGORY_TITLES, type Category } from '../src/core/demo-text.ts';
+import { VERSION } from '../src/core/version.ts';
+import { renderTexIn, tex } from './tex.ts';
+import { cardDrawing } from './card-drawings.ts';
+import { pageIds } from './page-list.ts';
+
+export const CSP = [
+  "default-src 'self'",
+  "connect-src 'none'",
+  "img-src 'self' data: blob:",
+  "style-src 'self' 'unsafe-inline'",
+  "script-src 'self'",
+  "font-src 'self'",
+  "object-src 'none'",
+  "base-uri 'none'",
+  "form-action 'none'",
+].join('; ');
+
+export function esc(s: string): string {
+  return s.replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;');
+}
+
+export function headExtras(model: DemoModel | undefined, isBuild: boolean): string {
+  const desc = model?.text?.summary ?? 'Interactive demonstrations of mechanical vibrations: free and forced SDOF, pendulums, beams, multi-degree-of-freedom chains, suspensions and absorbers.';
+  const csp = isBuild ? `<meta http-equiv="Content-Security-Policy" content="${CSP}">\n` : '';
+  return `${csp}<meta name="description" content="${esc(desc)}">
+<meta name="color-scheme" content="light dark">
+<link rel="icon" href="data:,">`;
+}
+
+function header(current: string): string {
+  return `<header class="site-header" data-chrome>
+  <a class="brand" href="index.html"><span class="brand-mark" aria-hidden="true">∿</span> Vibration Lab</a>
+  <span class="crumb">${esc(current)}</span>
+</header>`;
+}
+
+function footer(): string {
+  return `<footer class="site-footer" data-chrome>
+  <span>Vibration Lab <span class="version">v${esc(VERSION)}</span></span>
+  <span>Open source (MIT). The topics follow the 2012 Mathematica CDF vibration demonstrations that these pages replace.</span>
+  <span>No cookies, no tracking, no requests leave this page.</span>
+</footer>`;
+}
+
+export function demoBody(model: DemoModel): string {
+  const t = model.text;
+  if (!t) throw new Error(`demo ${model.id} has no text`);
+  const eqs = t.equations.map((e) => `<div class="eq">${tex(e, true)}</div>`).join('\n');
+  const diffs = t.differences.map((d) => `<li>${renderTexIn(d)}</li>`).join('\n');
+  return `${header(model.title)}
+<main class="demo" id="main" data-demo="${esc(model.id)}">
+  <div class="demo-head">
+    <h1>${esc(model.title)}</h1>
+    <p class="summary">${esc(t.summary)}</p>
+    <div class="toolbar" id="toolbar"></div>
+  </div>
+  <div id="notices" class="notices" role="status" aria-live="polite"></div>
+  <div class="layout">
+    <section class="controls" id="controls" aria-label="Parameters"></section>
+    <section class="stage" aria-label="Simulation">
+      <div id="scene" class="scene"></div>
+      <div id="transport" class="transport"></div>
+      <div id="plots" class="plots"></div>
+    </section>
+    <aside class="info">
+      <section class="readouts-box" aria-labelledby="readouts-h"><h2 id="readouts-h">Results</h2><div id="readouts"></div></section>
+      <section class="equations" aria-labelledby="eq-h"><h2 id="eq-h">Equations of motion</h2>${eqs}</section>
+      <details class="about" id="about">
+        <summary>About this model</summary>
+        <div class="about-body">${renderTexIn(t.about)}</div>
+        <h3>How this differs from the original demonstration</h3>
+        <ul class="differences">${diffs}</ul>
+      </details>
+    </aside>
+  </div>
+</main>
+${footer()}`;
+}
+
+export function galleryBody(list: readonly DemoModel[]): string {
+  const cats = Object.keys(CATEGORY_TITLES) as Category[];
+  const sections = cats.map((c) => {
+    const items = list.filter((d) => d.text?.category === c && pageExists(d.id));
+    if (!items.length) return '';
+    const cards = items.map((d) => `<li class="card">
+      <a href="${esc(d.id)}.html">
+        <span class="card-drawing" aria-hidden="true">${cardDrawing(d.id)}</span>
+        <span class="card-title">${esc(d.title)}</span>
+        <span class="card-summary">${esc(d.text?.summary ?? '')}</span>
+        <span class="card-topics">${(d.text?.topics ?? []).map((x) => `<span class="topic">${esc(x)}</span>`).join(' ')}</span>
+      </a></li>`).join('\n');
+    return `<section class="gallery-section" aria-labelledby="cat-${c}"><h2 id="cat-${c}">${CATEGORY_TITLES[c]}</h2><ul class="cards">${cards}</ul></section>`;
+  }).join('\n');
+  return `${header('Gallery')}
+<main class="gallery" id="main">
+  <div class="intro">
+    <h1>Vibration Lab</h1>
+    <p>Interactive demonstrations for a first course in mechanical vibrations. Every curve is solved to high accuracy
+    and checked against exact solutions; every page works in a browser, inside a course page, or offline from a folder.</p>
+  </div>
+  ${sections}
+</main>
+${footer()}`;
+}
+
+function pageExists(id: string): boolean {
+  return pageIds.includes(id);
+}

@@ -1,0 +1,35 @@
+/**
+ * The static text of a demo: rendered into its page at build time (KaTeX included), shown in the gallery.
+ * Strings are our own trusted HTML; `$…$` is inline TeX and `$$…$$` display TeX.
+ */
+export type Category = 'sdof' | 'continuous' | 'mdof' | 'applications';
+
+export const CATEGORY_TITLES: Readonly<Record<Category, string>> = {
+  sdof: 'Single degree of freedom',
+  continuous: 'Continuous systems',
+  mdof: 'Several degrees of freedom',
+  applications: 'Applications',
+};
+
+export interface TryThis {
+  /** The prompt: predict, then check. */
+  text: string;
+  /** The parameters the prompt's button sets. */
+  params: Readonly<Record<string, number | string>>;
+}
+
+export interface DemoText {
+  /** One line for the gallery card and the page's description. */
+  summary: string;
+  topics: readonly string[];
+  category: Category;
+  /** Display equations of motion (TeX). */
+  equations: readonly string[];
+  /** "About this model": assumptions and notes (HTML with $TeX$). */
+  about: string;
+  /** Where the 2012 CDF original was wrong or limited, and what we do instead (HTML with $TeX$). */
+  differences: readonly string[];
+  tryThis?: readonly TryThis[];
+  /** Instructor note: learning goals and a suggested assignment (HTML). */
+  instructor?: string;
+}

@@ -1,0 +1,47 @@
+/** A phase portrait: one channel against another, with a dot at the current state. */
+import { createPlotFrame, extent } from './plot-frame.ts';
+import { linePath } from './line-path.ts';
+import { FAINT, seriesStyle } from './series-style.ts';
+import { svgEl, setAttrs } from '../scene/svg.ts';
+import type { PhasePlotSpec } from './plot-types.ts';
+import type { PlotData, PlotView } from './plot-view.ts';
+
+export function phasePlot(container: HTMLElement, spec: PhasePlotSpec): PlotView {
+  const f = createPlotFrame(container, spec.title, spec.x, spec.y);
+  f.root.dataset.plot = spec.id;
+  const extraG = svgEl('g', { class: 'extra' }, f.marks);
+  const st = seriesStyle(0);
+  const path = svgEl('path', { class: 'series', stroke: st.color, 'stroke-width': st.width, fill: 'none' }, f.marks);
+  const dot = svgEl('circle', { r: 5, class: 'cursor-dot', fill: st.color }, f.overlay);
+  let last: PlotData | null = null;
+  return {
+    id: spec.id,
+    root: f.root,
+    update(data) {
+      last = data;
+      const xs = data.sampled.values[spec.x.channel];
+      const ys = data.sampled.values[spec.y.channel];
+      const extra = spec.extra?.(data.params) ?? [];
+      const ex = extent([...xs]);
+      const ey = extent([...ys]);
+      f.layout(ex, ey, []);
+      path.setAttribute('d', linePath(xs, ys, f.x, f.y));
+      extraG.replaceChildren();
+      for (const c of extra) {
+        svgEl('path', { d: linePath(c.x, c.y, f.x, f.y), stroke: FAINT.color, 'stroke-dasharray': FAINT.dash, 'stroke-width': FAINT.width, fill: 'none', class: 'series-faint' }, extraG);
+      }
+    },
+    cursor(frame) {
+      const cx = f.x(frame[spec.x.channel]), cy = f.y(frame[spec.y.channel]);
+      const ok = Number.isFinite(cx) && Number.isFinite(cy);
+      dot.style.display = ok ? '' : 'none';
+      if (ok) setAttrs(dot, { cx, cy });
+    },
+    table() {
+      const header = [`${spec.x.channel} [${spec.x.unit}]`, `${spec.y.channel} [${spec.y.unit}]`];
+      if (!last) return { header, rows: [] };
+      const xs = last.sampled.values[spec.x.channel], ys = last.sampled.values[spec.y.channel];
+      return { header, rows: Array.from(xs, (x, i) => [x, ys[i]]) };
+    },
+  };
+}

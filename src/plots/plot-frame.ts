@@ -1,0 +1,111 @@
+/**
+ * The common frame of every plot: an SVG sized to its container, margins, x/y scales, axes with units,
+ * a title and a legend with colour-and-dash swatches. Plots draw their marks into `marks`.
+ */
+import { scaleLinear, scaleLog, type ScaleLinear, type ScaleLogarithmic } from 'd3-scale';
+import { axisBottom, axisLeft } from 'd3-axis';
+import { select } from 'd3-selection';
+import { svgEl, setAttrs } from '../scene/svg.ts';
+import type { SeriesStyle } from './series-style.ts';
+
+export type Scale = ScaleLinear<number, number> | ScaleLogarithmic<number, number>;
+
+export interface AxisSpec {
+  label: string;
+  unit: string;
+  scale?: 'linear' | 'log';
+}
+
+export interface PlotFrame {
+  root: HTMLElement;
+  svg: SVGSVGElement;
+  marks: SVGGElement;
+  overlay: SVGGElement;
+  x: Scale;
+  y: Scale;
+  width: number;
+  height: number;
+  /** Set the domains and redraw axes, title and legend. */
+  layout(xDomain: [number, number], yDomain: [number, number], legend: { label: string; style: SeriesStyle }[]): void;
+}
+
+const M = { left: 62, right: 14, top: 30, bottom: 40 };
+
+export function createPlotFrame(container: HTMLElement, title: string, xAxis: AxisSpec, yAxis: AxisSpec, height = 210): PlotFrame {
+  const root = document.createElement('figure');
+  root.className = 'plot';
+  container.appendChild(root);
+  const svg = svgEl('svg', { class: 'plot-svg', role: 'img', 'aria-label': title });
+  root.appendChild(svg);
+  const titleEl = svgEl('text', { class: 'plot-title', x: M.left, y: 16 }, svg);
+  titleEl.textContent = title;
+  const gx = svgEl('g', { class: 'axis axis-x' }, svg);
+  const gy = svgEl('g', { class: 'axis axis-y' }, svg);
+  const xl = svgEl('text', { class: 'axis-label', 'text-anchor': 'middle' }, svg);
+  const yl = svgEl('text', { class: 'axis-label', 'text-anchor': 'middle' }, svg);
+  const clipId = `clip-${Math.random().toString(36).slice(2, 9)}`;
+  const clip = svgEl('clipPath', { id: clipId }, svgEl('defs', {}, svg));
+  const clipRect = svgEl('rect', {}, clip);
+  const marks = svgEl('g', { class: 'marks', 'clip-path': `url(#${clipId})` }, svg);
+  const overlay = svgEl('g', { class: 'overlay' }, svg);
+  const legendG = svgEl('g', { class: 'legend' }, svg);
+  const frame: PlotFrame = {
+    root, svg, marks, overlay,
+    x: xAxis.scale === 'log' ? scaleLog() : scaleLinear(),
+    y: yAxis.scale === 'log' ? scaleLog() : scaleLinear(),
+    width: 0, height,
+    layout(xDomain, yDomain, legend) {
+      const width = Math.max(240, Math.floor(root.clientWidth || 480));
+      frame.width = width;
+      setAttrs(svg, { viewBox: `0 0 ${width} ${height}`, width, height });
+      frame.x.domain(xDomain).range([M.left, width - M.right]);
+      frame.y.domain(yDomain).range([height - M.bottom, M.top]);
+      if (yAxis.scale !== 'log') (frame.y as ScaleLinear<number, number>).nice(5);
+      setAttrs(clipRect, { x: M.left, y: M.top - 2, width: width - M.left - M.right, height: height - M.top - M.bottom + 4 });
+      gx.setAttribute('transform', `translate(0 ${height - M.bottom})`);
+      gy.setAttribute('transform', `translate(${M.left} 0)`);
+      const ticksX = Math.max(2, Math.floor((width - M.left - M.right) / 80));
+      select(gx).call(axisBottom(frame.x as ScaleLinear<number, number>).ticks(ticksX, xAxis.scale === 'log' ? '~g' : undefined));
+      select(gy).call(axisLeft(frame.y as ScaleLinear<number, number>).ticks(5, yAxis.scale === 'log' ? '~g' : undefined));
+      setAttrs(xl, { x: (M.left + width - M.right) / 2, y: height - 6 });
+      xl.textContent = axisText(xAxis);
+      setAttrs(yl, { transform: `translate(14 ${(M.top + height - M.bottom) / 2}) rotate(-90)` });
+      yl.textContent = axisText(yAxis);
+      legendG.replaceChildren();
+      let lx = width - M.right;
+      for (let i = legend.length - 1; i >= 0; i--) {
+        const it = legend[i];
+        const t = svgEl('text', { class: 'legend-label', y: 16, 'text-anchor': 'end' }, legendG);
+        t.textContent = it.label;
+        const tw = it.label.length * 6.6 + 4;
+        t.setAttribute('x', String(lx));
+        lx -= tw;
+        svgEl('line', { x1: lx - 22, x2: lx - 2, y1: 12, y2: 12, stroke: it.style.color, 'stroke-dasharray': it.style.dash, 'stroke-width': 2.5 }, legendG);
+        lx -= 32;
+      }
+    },
+  };
+  return frame;
+}
+
+function axisText(a: AxisSpec): string {
+  return a.unit ? `${a.label} [${a.unit}]` : a.label;
+}
+
+/** A y-domain covering every value, padded, never empty or non-finite. */
+export function extent(values: Iterable<number>, pad = 0.08, log = false): [number, number] {
+  let lo = Infinity, hi = -Infinity;
+  for (const v of values) {
+    if (!Number.isFinite(v) || (log && v <= 0)) continue;
+    if (v < lo) lo = v;
+    if (v > hi) hi = v;
+  }
+  if (!Number.isFinite(lo)) return log ? [0.1, 10] : [-1, 1];
+  if (log) return [lo / 1.3, hi * 1.3];
+  if (hi - lo < 1e-300 || hi - lo <= Math.abs(hi) * 1e-12) {
+    const a = Math.abs(hi) || 1;
+    return [lo - a * 0.5, hi + a * 0.5];
+  }
+  const p = (hi - lo) * pad;
+  return [lo - p, hi + p];
+}

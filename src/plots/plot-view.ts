@@ -1,0 +1,21 @@
+/** What the shell calls on every plot: new data after a solve, the cursor on every frame. */
+import type { Params } from '../core/param.ts';
+import type { Derived } from '../core/demo-model.ts';
+import type { Frame, Trajectory } from '../core/trajectory.ts';
+import type { Sampled } from './sampled.ts';
+
+export interface PlotData {
+  params: Params;
+  derived: Derived;
+  traj: Trajectory;
+  sampled: Sampled;
+}
+
+export interface PlotView {
+  readonly id: string;
+  readonly root: HTMLElement;
+  update(data: PlotData): void;
+  cursor(frame: Frame): void;
+  /** Rows for the plot's data-table view and CSV/SVG export: a header and numbers. */
+  table(): { header: string[]; rows: number[][] };
+}

@@ -1,0 +1,59 @@
+/** Channels against time, with a cursor (line and dots) at the scrubber time. */
+import { createPlotFrame, extent } from './plot-frame.ts';
+import { linePath } from './line-path.ts';
+import { seriesStyle } from './series-style.ts';
+import { svgEl, setAttrs } from '../scene/svg.ts';
+import type { TimePlotSpec } from './plot-types.ts';
+import type { PlotData, PlotView } from './plot-view.ts';
+
+export function timePlot(container: HTMLElement, spec: TimePlotSpec): PlotView {
+  const f = createPlotFrame(container, spec.title, { label: 'Time', unit: 's' }, spec.y);
+  f.root.dataset.plot = spec.id;
+  const refs = svgEl('g', { class: 'ref-lines' }, f.marks);
+  const paths = spec.series.map((_, i) => {
+    const st = seriesStyle(i);
+    return svgEl('path', { class: 'series', stroke: st.color, 'stroke-dasharray': st.dash, 'stroke-width': st.width, fill: 'none' }, f.marks);
+  });
+  const cursorLine = svgEl('line', { class: 'cursor-line' }, f.overlay);
+  const dots = spec.series.map((_, i) => svgEl('circle', { r: 4.5, class: 'cursor-dot', fill: seriesStyle(i).color }, f.overlay));
+  let last: PlotData | null = null;
+  return {
+    id: spec.id,
+    root: f.root,
+    update(data) {
+      last = data;
+      const { sampled } = data;
+      const t = sampled.t;
+      const ref = spec.refLines?.(data.params) ?? [];
+      const all: number[] = ref.map((r) => r.y);
+      for (const s of spec.series) for (const v of sampled.values[s.channel]) all.push(v);
+      f.layout([data.traj.t0, Math.max(data.traj.tEnd, data.traj.t0 + 1e-9)], extent(all), spec.series.map((s, i) => ({ label: s.label, style: seriesStyle(i) })));
+      spec.series.forEach((s, i) => paths[i].setAttribute('d', linePath(t, sampled.values[s.channel], f.x, f.y)));
+      refs.replaceChildren();
+      for (const r of ref) {
+        svgEl('line', { class: 'ref-line', x1: f.x.range()[0], x2: f.x.range()[1], y1: f.y(r.y), y2: f.y(r.y) }, refs);
+        const lt = svgEl('text', { class: 'ref-label', x: f.x.range()[1] - 4, y: f.y(r.y) - 4, 'text-anchor': 'end' }, refs);
+        lt.textContent = r.label;
+      }
+    },
+    cursor(frame) {
+      const x = f.x(frame.t);
+      const [y0, y1] = f.y.range();
+      setAttrs(cursorLine, { x1: x, x2: x, y1: y0, y2: y1 });
+      spec.series.forEach((s, i) => {
+        const v = frame[s.channel];
+        const yv = f.y(v);
+        dots[i].style.display = Number.isFinite(yv) ? '' : 'none';
+        setAttrs(dots[i], { cx: x, cy: Number.isFinite(yv) ? yv : 0 });
+      });
+    },
+    table() {
+      const header = ['t [s]', ...spec.series.map((s) => `${s.channel}${spec.y.unit ? ` [${spec.y.unit}]` : ''}`)];
+      if (!last) return { header, rows: [] };
+      const d = last.sampled;
+      const rows: number[][] = [];
+      for (let i = 0; i < d.t.length; i++) rows.push([d.t[i], ...spec.series.map((s) => d.values[s.channel][i])]);
+      return { header, rows };
+    },
+  };
+}

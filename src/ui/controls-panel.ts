@@ -1,0 +1,43 @@
+/** The parameter panel: presets, then one control per descriptor, generated from the demo's parameters. */
+import type { ParamDesc, Params } from '../core/param.ts';
+import type { Preset } from '../core/demo-model.ts';
+import { h, uid } from './dom.ts';
+import { numberControl, type Control } from './number-control.ts';
+import { wordControl } from './word-control.ts';
+
+export interface ControlsPanel {
+  el: HTMLElement;
+  show(p: Params): void;
+  lock(keys: readonly string[]): void;
+}
+
+export function controlsPanel(
+  descs: readonly ParamDesc[],
+  presets: readonly Preset[],
+  onParam: (key: string, value: number | string) => void,
+  onPreset: (p: Preset) => void,
+  onReset: () => void,
+): ControlsPanel {
+  const controls: Control[] = descs.map((d) => (d.kind === 'number'
+    ? numberControl(d, (v) => onParam(d.key, v))
+    : wordControl(d, (v) => onParam(d.key, v))));
+  const children: HTMLElement[] = [];
+  if (presets.length) {
+    const id = uid('presets');
+    const row = h('div', { class: 'presets', role: 'group', 'aria-labelledby': id }, h('span', { id, class: 'presets-label' }, 'Presets'));
+    for (const p of presets) {
+      const b = h('button', { type: 'button', class: 'btn btn-preset', 'data-preset': p.id, title: p.description }, p.label);
+      b.addEventListener('click', () => onPreset(p));
+      row.append(b);
+    }
+    children.push(row);
+  }
+  const reset = h('button', { type: 'button', class: 'btn btn-reset', 'data-action': 'reset-params' }, 'Reset parameters');
+  reset.addEventListener('click', onReset);
+  const el = h('div', { class: 'controls-panel' }, ...children, ...controls.map((c) => c.el), reset);
+  return {
+    el,
+    show(p) { for (const c of controls) c.set(p[c.key]); },
+    lock(keys) { for (const c of controls) c.setLocked(keys.includes(c.key)); },
+  };
+}

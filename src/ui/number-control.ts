@@ -1,0 +1,93 @@
+/**
+ * A labelled slider with units plus typed entry. The slider covers the teaching range; typed values anywhere
+ * in the valid range are taken (even beyond the slider); others get a visible message and are not taken.
+ */
+import { checkValue, describeRange, type NumberParam } from '../core/param.ts';
+import { formatInput, formatValue } from '../core/format.ts';
+import { h, uid } from './dom.ts';
+import { sliderScale } from './slider-scale.ts';
+
+export interface Control {
+  key: string;
+  el: HTMLElement;
+  set(value: number | string): void;
+  setLocked(locked: boolean): void;
+}
+
+export function numberControl(d: NumberParam, onChange: (v: number) => void): Control {
+  const id = uid(`p-${d.key}`);
+  const sc = sliderScale(d);
+  const unit = d.unit ? ` ${d.unit}` : '';
+  const range = h('input', {
+    type: 'range', id, min: sc.min, max: sc.max, step: sc.step, class: 'slider',
+    'data-key': d.key, 'aria-describedby': `${id}-msg`,
+  });
+  const text = h('input', {
+    type: 'text', inputmode: 'decimal', class: 'num', 'data-key': d.key, spellcheck: 'false', autocomplete: 'off',
+    'aria-label': `${d.label} (${d.symbol}) value${d.unit ? ` in ${d.unit}` : ''}`, size: 8,
+  });
+  const msg = h('p', { class: 'control-msg', id: `${id}-msg`, 'aria-live': 'polite' });
+  const el = h('div', { class: 'control control-number', 'data-param': d.key },
+    h('label', { for: id, class: 'control-label' },
+      h('span', { class: 'label-text' }, d.label), ' ',
+      h('span', { class: 'symbol' }, d.symbol),
+      d.unit ? h('span', { class: 'unit' }, ` [${d.unit}]`) : null),
+    h('div', { class: 'control-row' }, range, text),
+    msg);
+  if (d.help) el.title = d.help;
+  let current = d.default;
+  const show = (v: number): void => {
+    range.value = String(sc.toPos(v));
+    range.setAttribute('aria-valuetext', `${formatValue(v)}${unit}`);
+    if (document.activeElement !== text) text.value = formatInput(v);
+    const outside = v < d.slider[0] || v > d.slider[1];
+    el.classList.toggle('beyond-slider', outside);
+  };
+  range.addEventListener('input', () => {
+    const v = sc.fromPos(Number(range.value));
+    msg.textContent = '';
+    text.value = formatInput(v);
+    current = v;
+    show(v);
+    onChange(v);
+  });
+  const commit = (): void => {
+    const c = checkValue(d, text.value);
+    if (!c.ok) {
+      msg.textContent = `${d.symbol || d.key} must be ${describeRange(d)}; kept ${formatValue(current)}${unit}.`;
+      el.classList.add('invalid');
+      text.setAttribute('aria-invalid', 'true');
+      return;
+    }
+    msg.textContent = '';
+    el.classList.remove('invalid');
+    text.removeAttribute('aria-invalid');
+    current = c.value as number;
+    show(current);
+    onChange(current);
+  };
+  text.addEventListener('change', commit);
+  text.addEventListener('keydown', (e) => {
+    if (e.key === 'Enter') { e.preventDefault(); commit(); }
+    if (e.key === 'Escape') { text.value = formatInput(current); msg.textContent = ''; el.classList.remove('invalid'); }
+  });
+  text.addEventListener('blur', () => { if (!el.classList.contains('invalid')) text.value = formatInput(current); });
+  show(current);
+  return {
+    key: d.key,
+    el,
+    set(v) {
+      if (typeof v !== 'number') return;
+      current = v;
+      msg.textContent = '';
+      el.classList.remove('invalid');
+      text.value = formatInput(v);
+      show(v);
+    },
+    setLocked(locked) {
+      range.disabled = locked;
+      text.disabled = locked;
+      el.classList.toggle('locked', locked);
+    },
+  };
+}

@@ -1,0 +1,41 @@
+/** Live derived values (ωn, fn, ζ, periods…) as a definition list; a missing value shows "—" and why. */
+import type { Derived, DerivedDesc, DerivedValue } from '../core/demo-model.ts';
+import { formatValue } from '../core/format.ts';
+import { h } from './dom.ts';
+
+export interface Readouts {
+  el: HTMLElement;
+  update(d: Derived): void;
+}
+
+export function readouts(descs: readonly DerivedDesc[]): Readouts {
+  const shown = descs.filter((d) => d.show !== 'data');
+  const cells = new Map<string, HTMLElement>();
+  const dl = h('dl', { class: 'readouts' });
+  for (const d of shown) {
+    const dd = h('dd', { 'data-readout': d.key });
+    cells.set(d.key, dd);
+    dl.append(h('div', { class: 'readout' },
+      h('dt', {}, h('span', { class: 'label-text' }, d.label), d.symbol ? h('span', { class: 'symbol' }, ` ${d.symbol}`) : null),
+      dd));
+  }
+  const notes = h('ul', { class: 'readout-notes' });
+  const el = h('div', {}, dl, notes);
+  return {
+    el,
+    update(der) {
+      for (const d of shown) cells.get(d.key)!.textContent = show(der.values[d.key], d.unit);
+      notes.replaceChildren(...der.notes.map((n) => h('li', {}, n)));
+    },
+  };
+}
+
+function show(v: DerivedValue | undefined, unit: string): string {
+  const u = unit ? ` ${unit}` : '';
+  if (v === null || v === undefined) return '—';
+  if (typeof v === 'number') return Number.isFinite(v) ? `${formatValue(v)}${u}` : '—';
+  if (typeof v === 'string') return v;
+  if (typeof v === 'boolean') return v ? 'yes' : 'no';
+  if (Array.isArray(v) && v.every((x) => typeof x === 'number')) return `${(v as number[]).map((x) => formatValue(x)).join(', ')}${u}`;
+  return '';
+}

@@ -1,0 +1,68 @@
+/** The time controls: play/pause, step, speed (0.25×–4×), loop, and a draggable time slider with a readout. */
+import { formatValue } from '../core/format.ts';
+import { h, uid } from './dom.ts';
+
+export interface TransportHandlers {
+  togglePlay(): void;
+  step(dir: 1 | -1): void;
+  seek(t: number): void;
+  setSpeed(s: number): void;
+  setLoop(on: boolean): void;
+  reset(): void;
+}
+
+export interface Transport {
+  el: HTMLElement;
+  show(t: number, tEnd: number, playing: boolean): void;
+  setRange(tEnd: number): void;
+  setSpeed(s: number): void;
+  setLoop(on: boolean): void;
+}
+
+export const SPEEDS = [0.25, 0.5, 1, 2, 4] as const;
+const SCRUB_STEPS = 2000;
+
+export function transport(handlers: TransportHandlers): Transport {
+  const id = uid('time');
+  const play = h('button', { type: 'button', class: 'btn btn-play', 'aria-label': 'Play', 'data-action': 'play' }, '▶');
+  const back = h('button', { type: 'button', class: 'btn', 'aria-label': 'Step back', 'data-action': 'step-back' }, '⏮');
+  const fwd = h('button', { type: 'button', class: 'btn', 'aria-label': 'Step forward', 'data-action': 'step-forward' }, '⏭');
+  const reset = h('button', { type: 'button', class: 'btn', 'aria-label': 'Back to t = 0', 'data-action': 'reset' }, '⟲');
+  const speed = h('select', { class: 'speed', 'aria-label': 'Playback speed', 'data-action': 'speed' });
+  for (const s of SPEEDS) speed.append(h('option', { value: String(s) }, `${s}×`));
+  speed.value = '1';
+  const loopId = uid('loop');
+  const loop = h('input', { type: 'checkbox', id: loopId, 'data-action': 'loop' });
+  loop.checked = true;
+  const scrub = h('input', { type: 'range', id, min: 0, max: SCRUB_STEPS, step: 1, value: 0, class: 'scrubber', 'aria-label': 'Time', 'data-action': 'scrub' });
+  const readout = h('output', { class: 'time-readout', for: id, 'aria-live': 'off' }, 't = 0 s');
+  let tEnd = 1;
+  play.addEventListener('click', () => handlers.togglePlay());
+  back.addEventListener('click', () => handlers.step(-1));
+  fwd.addEventListener('click', () => handlers.step(1));
+  reset.addEventListener('click', () => handlers.reset());
+  speed.addEventListener('change', () => handlers.setSpeed(Number(speed.value)));
+  loop.addEventListener('change', () => handlers.setLoop(loop.checked));
+  scrub.addEventListener('input', () => handlers.seek((Number(scrub.value) / SCRUB_STEPS) * tEnd));
+  const el = h('div', { class: 'transport-bar', role: 'group', 'aria-label': 'Time controls' },
+    h('div', { class: 'transport-buttons' }, reset, back, play, fwd),
+    h('div', { class: 'transport-scrub' }, scrub, readout),
+    h('div', { class: 'transport-options' },
+      speed,
+      h('label', { for: loopId, class: 'loop-label' }, loop, ' Loop')));
+  return {
+    el,
+    show(t, end, playing) {
+      tEnd = end;
+      scrub.value = String(Math.round((t / (end || 1)) * SCRUB_STEPS));
+      scrub.setAttribute('aria-valuetext', `${formatValue(t, 3)} s of ${formatValue(end, 3)} s`);
+      readout.textContent = `t = ${t.toFixed(t < 10 ? 2 : 1)} s`;
+      play.textContent = playing ? '⏸' : '▶';
+      play.setAttribute('aria-label', playing ? 'Pause' : 'Play');
+      play.setAttribute('aria-pressed', String(playing));
+    },
+    setRange(end) { tEnd = end; },
+    setSpeed(s) { speed.value = String(s); },
+    setLoop(on) { loop.checked = on; },
+  };
+}

@@ -1,0 +1,50 @@
+/**
+ * Vite multi-page build that works over http at any sub path AND from file:// (the unzipped offline build).
+ * Chromium refuses module scripts and crossorigin stylesheets on file:// pages, so every page is built as its
+ * own environment with a classic (IIFE) script, relative base './' and one CSS file. Static text — equations
+ * (KaTeX), the "About this model" panel, gallery cards — is rendered into the HTML at build time by
+ * build/pages-plugin.ts, so no KaTeX JavaScript ships.
+ */
+import { defineConfig, type UserConfig } from 'vite';
+import { resolve } from 'node:path';
+import { pagesPlugin, classicScriptsPlugin } from './build/pages-plugin.ts';
+import { pageIds } from './build/page-list.ts';
+
+const root = import.meta.dirname;
+
+function envName(page: string): string {
+  return `page_${page.replace(/[^A-Za-z0-9]/g, '_')}`;
+}
+
+const environments: NonNullable<UserConfig['environments']> = {};
+for (const page of pageIds) {
+  environments[envName(page)] = {
+    consumer: 'client',
+    build: {
+      outDir: resolve(root, 'dist'),
+      emptyOutDir: false,
+      cssCodeSplit: false,
+      modulePreload: false,
+      assetsInlineLimit: 0,
+      rolldownOptions: {
+        input: resolve(root, `${page}.html`),
+        output: { format: 'iife', entryFileNames: `assets/${page}-[hash].js`, assetFileNames: 'assets/[name]-[hash][extname]' },
+      },
+    },
+  };
+}
+
+export default defineConfig({
+  base: './',
+  plugins: [pagesPlugin(), classicScriptsPlugin()],
+  server: { open: false },
+  build: { target: 'es2022' },
+  environments,
+  builder: {
+    async buildApp(builder) {
+      const { rmSync } = await import('node:fs');
+      rmSync(resolve(root, 'dist'), { recursive: true, force: true });
+      for (const page of pageIds) await builder.build(builder.environments[envName(page)]);
+    },
+  },
+});
