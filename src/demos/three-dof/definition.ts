@@ -1,0 +1,4 @@
+/** `three-dof`: three masses, springs and dashpots in a chain (the shared chain definition with n = 3). */
+import { chainDemo } from '../chain-definition.ts';
+
+export const threeDof = chainDemo(3, 'three-dof', 'Three masses in a chain');
