@@ -1,0 +1,134 @@
+/**
+ * `beam`: the pure definition of the Euler–Bernoulli beam-modes demo (kind 'shape').
+ * ωn = (βnL)² √(EI/(ρA L⁴)); φn(x) normalized so that ∫₀ᴸ φn² dx = L, φn > 0 just right of x = 0.
+ *
+ * Time axis: solve() returns the modal coordinate q(t) = sin(ωn t) of the selected mode in TRUE time t (s),
+ * over three periods of that mode, tEnd = 3·Tn = 6π/ωn, so three full cycles are on the axis at any frequency
+ * (a 1 kHz mode spans 3 ms, a 0.5 Hz mode 6 s). The deflection drawn is w(x, t) = φn(x)·q(t) with an arbitrary
+ * amplitude. Playing that in real time is pointless above a few Hz, so the page should run its clock slowed
+ * down by the factor Tn/(1 s) (one period per second of wall time) and label the axis in true seconds.
+ */
+import type { DemoModel } from '../../core/demo-model.ts';
+import { num as n, word } from '../../core/demo-model.ts';
+import { num, words } from '../../core/param-builders.ts';
+import type { Params } from '../../core/param.ts';
+import { fromFunction } from '../../core/trajectory.ts';
+import { BEAM_BCS, BEAM_BC_LABELS, betaL, isBeamBc, type BeamBc } from '../../models/beam/end-conditions.ts';
+import { beamMode } from '../../models/beam/mode-shape.ts';
+import { interiorNodes } from '../../models/beam/nodes.ts';
+import { beamOmega, type BeamSection } from '../../models/beam/frequencies.ts';
+
+/** Periods of the selected mode on the time axis. */
+export const BEAM_PERIODS_SHOWN = 3;
+
+interface BeamParams extends BeamSection {
+  bc: BeamBc;
+  mode: number;
+}
+
+function read(p: Params): BeamParams {
+  const bc = word(p, 'bc');
+  if (!isBeamBc(bc)) throw new TypeError(`bc must be one of ${BEAM_BCS.join(', ')}, not ${bc}`);
+  return { bc, mode: n(p, 'mode'), E: n(p, 'E'), rho: n(p, 'rho'), A: n(p, 'A'), I: n(p, 'I'), L: n(p, 'L') };
+}
+
+/** ωn (rad/s) of the selected mode. */
+export function beamModeOmega(p: Params): number {
+  const q = read(p);
+  return beamOmega(betaL(q.bc, q.mode), q);
+}
+
+// Sections of the material presets (rectangular, width × depth, bending about the width):
+// A = b·h, I = b·h³/12, rounded to 5 digits like the spec's default.
+const FLAT_BAR = { A: 5e-4, I: 4.1667e-9 }; // 50 mm × 10 mm steel or aluminium flat bar, 1 m long
+const JOIST = { A: 5e-3, I: 4.1667e-6 }; // 50 mm × 100 mm timber joist on edge, 4 m span
+
+export const beam: DemoModel = {
+  id: 'beam',
+  title: 'Beam vibration modes',
+  kind: 'shape',
+  params: [
+    words('bc', 'End conditions', BEAM_BCS, 'clamped-free', { ...BEAM_BC_LABELS }, {
+      help: 'The first-named end is at x = 0. Free–free shows the flexible modes; its two rigid-body modes sit at ω = 0.',
+    }),
+    num('mode', 'Mode number', 'n', '', [1, 8], 1, '[1, 20]', { step: 1, integer: true }),
+    num('E', "Young's modulus", 'E', 'Pa', [1e9, 400e9], 200e9, '[1e3, 1e13]', { scale: 'log' }),
+    num('rho', 'Density', 'ρ', 'kg/m³', [500, 20000], 7850, '[1, 1e5]', { scale: 'log' }),
+    num('A', 'Cross-section area', 'A', 'm²', [1e-5, 1e-2], 5e-4, '(0, 1e3]', { scale: 'log' }),
+    num('I', 'Second moment of area', 'I', 'm⁴', [1e-10, 1e-5], 4.1667e-9, '(0, 1e4]', { scale: 'log' }),
+    num('L', 'Length', 'L', 'm', [0.1, 20], 1, '(0, 1e4]', { step: 0.01 }),
+  ],
+  channels: [{ key: 'q', label: 'Modal coordinate (w = φn(x)·q)', symbol: 'q', unit: '' }],
+  derived: [
+    { key: 'betaLn', label: 'Eigenvalue of the selected mode', symbol: 'βnL', unit: '' },
+    { key: 'wn', label: 'Natural frequency of the selected mode', symbol: 'ωn', unit: 'rad/s' },
+    { key: 'fn', label: 'Natural frequency of the selected mode', symbol: 'fn', unit: 'Hz' },
+    { key: 'Tn', label: 'Period of the selected mode', symbol: 'Tn', unit: 's' },
+    { key: 'nodes', label: 'Interior nodes of the selected mode', symbol: 'x/L', unit: '', show: 'readout' },
+    { key: 'betaL', label: 'Eigenvalues, modes 1…', symbol: 'βL', unit: '', show: 'data' },
+    { key: 'omega', label: 'Natural frequencies, modes 1…', symbol: 'ω', unit: 'rad/s', show: 'data' },
+    { key: 'f', label: 'Natural frequencies, modes 1…', symbol: 'f', unit: 'Hz', show: 'data' },
+    { key: 'sigma', label: 'Mode-shape coefficients, modes 1…', symbol: 'σ', unit: '', show: 'data' },
+  ],
+  presets: [
+    { id: 'steel', label: 'Steel bar', description: 'Steel (E = 200 GPa, ρ = 7850 kg/m³), 50 mm × 10 mm flat bar, 1 m long.', params: { E: 200e9, rho: 7850, ...FLAT_BAR, L: 1 } },
+    { id: 'aluminium', label: 'Aluminium bar', description: 'Aluminium alloy (E = 69 GPa, ρ = 2700 kg/m³), the same 50 mm × 10 mm bar, 1 m long: E/ρ is almost that of steel, so are the frequencies.', params: { E: 69e9, rho: 2700, ...FLAT_BAR, L: 1 } },
+    { id: 'timber', label: 'Timber joist', description: 'Softwood along the grain (E = 11 GPa, ρ = 500 kg/m³), 50 mm × 100 mm joist on edge, 4 m span.', params: { E: 11e9, rho: 500, ...JOIST, L: 4 } },
+    { id: 'original', label: 'Original data', description: "The 2012 original's data set as given: E = 3e7, I = 170, A = 8.84, ρ = 7.86e3, L = 15 (mixed units, taken as consistent).", params: { E: 3e7, I: 170, A: 8.84, rho: 7.86e3, L: 15 } },
+  ],
+  derive(p) {
+    const q = read(p);
+    const count = Math.max(8, q.mode);
+    const notes: string[] = [];
+    const bl: number[] = [];
+    const omega: number[] = [];
+    const f: number[] = [];
+    const sigma: number[] = [];
+    for (let k = 1; k <= count; k++) {
+      const m = beamMode(q.bc, k);
+      const w = beamOmega(m.betaL, q);
+      bl.push(m.betaL);
+      omega.push(w);
+      f.push(w / (2 * Math.PI));
+      if (m.sigma !== null) sigma.push(m.sigma);
+    }
+    if (q.bc === 'pinned-pinned') notes.push('σn does not exist for pinned–pinned: φn = √2 sin(nπx/L) has no hyperbolic part.');
+    if (q.bc === 'free-free') {
+      notes.push('Free–free: two rigid-body modes (translation and rotation) exist at ω = 0; the modes numbered here are the flexible ones (mode 1: βL ≈ 4.730).');
+    }
+    const wn = omega[q.mode - 1];
+    return {
+      values: {
+        betaLn: bl[q.mode - 1],
+        wn,
+        fn: wn / (2 * Math.PI),
+        Tn: (2 * Math.PI) / wn,
+        nodes: interiorNodes(beamMode(q.bc, q.mode)),
+        betaL: bl,
+        omega,
+        f,
+        sigma: q.bc === 'pinned-pinned' ? null : sigma,
+      },
+      notes,
+    };
+  },
+  solve(p) {
+    const wn = beamModeOmega(p);
+    const tEnd = (BEAM_PERIODS_SHOWN * 2 * Math.PI) / wn;
+    return fromFunction(tEnd, ['q'], (t, out) => { out[0] = Math.sin(wn * t); });
+  },
+  shape(p, points) {
+    const q = read(p);
+    const m = beamMode(q.bc, q.mode);
+    const x: number[] = [];
+    const phi: number[] = [];
+    const last = points - 1;
+    for (let i = 0; i < points; i++) {
+      // ξ = i/(N−1) exactly (not x/L after rounding), and the last point is exactly L.
+      const xi = i / last;
+      x.push(i === last ? q.L : xi * q.L);
+      phi.push(m.phi(xi));
+    }
+    return { x, series: { phi } };
+  },
+};
