@@ -4,8 +4,9 @@
  */
 import type { DemoModel } from '../core/demo-model.ts';
 import { free } from './free/definition.ts';
+import { beam } from './beam/definition.ts';
 
-export const demos: readonly DemoModel[] = [free];
+export const demos: readonly DemoModel[] = [free, beam];
 
 export function findDemo(id: string): DemoModel | undefined {
   return demos.find((d) => d.id === id);
