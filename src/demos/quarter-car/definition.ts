@@ -1,0 +1,131 @@
+/** `quarter-car`: the pure definition (parameters, model binding, outputs) of the quarter-car suspension demo. */
+import type { DemoModel, Preset } from '../../core/demo-model.ts';
+import { num as n, word } from '../../core/demo-model.ts';
+import { num, words } from '../../core/param-builders.ts';
+import type { Params } from '../../core/param.ts';
+import { integrate } from '../../models/integrate.ts';
+import { isRoadClass, ROAD_CLASSES, type RoadClass } from '../../models/iso8608.ts';
+import {
+  bodyAcceleration, frfOmegaGrid, quarterCarFrequencies, quarterCarFrf, quarterCarRhs, roadTransfer,
+  staticTireDeflection, type QuarterCarParams,
+} from '../../models/quarter-car.ts';
+import { makeRoad, ROAD_KINDS, type RoadKind, type RoadParams } from '../../models/road-profile.ts';
+
+type Read = QuarterCarParams & RoadParams & { tEnd: number };
+
+function read(p: Params): Read {
+  const road = word(p, 'road');
+  const roadClass = word(p, 'roadClass');
+  if (!(ROAD_KINDS as readonly string[]).includes(road)) throw new TypeError(`road ${road} is not a road kind`);
+  if (!isRoadClass(roadClass)) throw new TypeError(`roadClass ${roadClass} is not an ISO 8608 class`);
+  return {
+    mBody: n(p, 'mBody'), mWheel: n(p, 'mWheel'), kSusp: n(p, 'kSusp'), kTire: n(p, 'kTire'), cSusp: n(p, 'cSusp'),
+    road: road as RoadKind, Z: n(p, 'Z'), Omega: n(p, 'Omega'), speed: n(p, 'speed'), bumpLength: n(p, 'bumpLength'),
+    roadClass: roadClass as RoadClass, seed: n(p, 'seed'), tEnd: n(p, 'tEnd'),
+  };
+}
+
+const ROAD_DEFAULTS = { road: 'sine', Z: 0.05, Omega: 3, tEnd: 20, speed: 15, bumpLength: 0.5, roadClass: 'C', seed: 1 };
+
+const presets: readonly Preset[] = [
+  {
+    id: 'original',
+    label: 'Original',
+    description: 'The original demonstration\'s car (2000 kg body, 250 kg wheel, 80 kN/m, 800 kN/m, 10 kN·s/m) on its 1 m sine road. '
+      + 'Its default Ω = 0 showed nothing moving, so Ω = 3 rad/s here.',
+    params: { mBody: 2000, mWheel: 250, kSusp: 8e4, kTire: 8e5, cSusp: 1e4, ...ROAD_DEFAULTS, Z: 1 },
+  },
+  {
+    // One corner of a ~1600 kg mid-size sedan. Gillespie, "Fundamentals of Vehicle Dynamics" (SAE 1992), ch. 5:
+    // ride (body bounce) frequency near 1–1.5 Hz, wheel hop 10–12 Hz, suspension damping ratio 0.2–0.4,
+    // unsprung mass about 10 % of the sprung mass, tire stiffness about 10 × the suspension rate.
+    // Here: body √(kSusp/mBody) = 7.1 rad/s = 1.1 Hz, wheel hop 11.8 Hz, ζ = cSusp/(2√(kSusp·mBody)) = 0.30.
+    id: 'sedan',
+    label: 'Sedan',
+    description: 'One corner of a mid-size sedan: 400 kg body, 40 kg wheel, 20 kN/m spring, 200 kN/m tire, 1.7 kN·s/m damper '
+      + '(body 1.1 Hz, wheel hop 11.8 Hz, 30 % damping).',
+    params: { mBody: 400, mWheel: 40, kSusp: 2e4, kTire: 2e5, cSusp: 1700, ...ROAD_DEFAULTS },
+  },
+  {
+    // A stiffer, lighter sports car corner (same source): ride frequency 1.5–2 Hz and more damping.
+    // Here: body √(35000/300) = 10.8 rad/s = 1.7 Hz, wheel hop 12.9 Hz, ζ = 2600/(2√(35000·300)) = 0.40.
+    id: 'sports',
+    label: 'Sports car',
+    description: 'One corner of a sports car: 300 kg body, 40 kg wheel, 35 kN/m spring, 230 kN/m tire, 2.6 kN·s/m damper '
+      + '(body 1.7 Hz, wheel hop 12.9 Hz, 40 % damping).',
+    params: { mBody: 300, mWheel: 40, kSusp: 3.5e4, kTire: 2.3e5, cSusp: 2600, ...ROAD_DEFAULTS },
+  },
+];
+
+export const quarterCar: DemoModel = {
+  id: 'quarter-car',
+  title: 'Quarter-car suspension',
+  kind: 'time',
+  params: [
+    num('mBody', 'Sprung mass', 'm_b', 'kg', [200, 3000], 2000, '(0, 1e6]', { step: 10 }),
+    num('mWheel', 'Unsprung mass', 'm_w', 'kg', [20, 500], 250, '(0, 1e6]', { step: 1 }),
+    num('kSusp', 'Suspension stiffness', 'k_s', 'N/m', [1e4, 2e5], 8e4, '(0, 1e10]', { step: 1000 }),
+    num('kTire', 'Tire stiffness', 'k_t', 'N/m', [1e5, 2e6], 8e5, '(0, 1e10]', { step: 1e4 }),
+    num('cSusp', 'Suspension damping', 'c_s', 'N·s/m', [0, 3e4], 1e4, '[0, 1e9]', { step: 100 }),
+    words('road', 'Road', ROAD_KINDS, 'sine', { sine: 'Sine', bump: 'Bump', step: 'Kerb (step)', random: 'Random (ISO 8608)' }),
+    num('Z', 'Road amplitude (bump or step height)', 'Z', 'm', [0, 0.2], 0.05, '[0, 10]', { step: 0.001 }),
+    num('Omega', 'Road frequency (sine)', 'Ω', 'rad/s', [0, 100], 3, '[0, 1e4]', { step: 0.1 }),
+    num('tEnd', 'Duration', 't_end', 's', [1, 60], 20, '(0, 1000]', { step: 0.5 }),
+    num('speed', 'Vehicle speed (bump, step, random)', 'v', 'm/s', [1, 40], 15, '(0, 100]', { step: 0.5 }),
+    num('bumpLength', 'Bump length', 'L_b', 'm', [0.1, 5], 0.5, '(0, 100]', { step: 0.05 }),
+    words('roadClass', 'ISO 8608 road class (random)', ROAD_CLASSES, 'C',
+      { A: 'A (very good)', B: 'B (good)', C: 'C (average)', D: 'D (poor)', E: 'E (very poor)' }),
+    num('seed', 'Random-road seed', 'seed', '', [0, 1000], 1, '[0, 2147483648]', { step: 1, integer: true }),
+  ],
+  channels: [
+    { key: 'body', label: 'Body displacement', symbol: 'y', unit: 'm' },
+    { key: 'wheel', label: 'Wheel displacement', symbol: 'x', unit: 'm' },
+    { key: 'road', label: 'Road height', symbol: 'u', unit: 'm' },
+    { key: 'bodyAcc', label: 'Body acceleration', symbol: 'ÿ', unit: 'm/s²' },
+    { key: 'suspTravel', label: 'Suspension travel', symbol: 'y − x', unit: 'm' },
+    { key: 'tireDefl', label: 'Tire deflection', symbol: 'x − u', unit: 'm' },
+  ],
+  derived: [
+    { key: 'w', label: 'Undamped natural frequencies (body, wheel hop)', symbol: 'ω', unit: 'rad/s' },
+    { key: 'frf', label: 'Frequency response to the road', symbol: '|Y/U|, |X/U|', unit: '', show: 'data' },
+  ],
+  presets,
+  derive(p) {
+    const q = read(p);
+    const notes: string[] = [];
+    const frf = quarterCarFrf(q, frfOmegaGrid());
+    if (frf.Y.some((v) => !Number.isFinite(v))) {
+      notes.push('With no suspension damping the frequency response is unbounded at a natural frequency on the grid (shown as null).');
+    }
+    if (q.road === 'random') notes.push(`The random road's roughness is set by its ISO 8608 class (${q.roadClass}); Z is not used.`);
+    if (q.road === 'sine' && q.Omega > 0 && q.Z > 0) {
+      const r = roadTransfer(q, q.Omega);
+      const limit = staticTireDeflection(q);
+      if (r && Math.hypot(r.X[0] - 1, r.X[1]) * q.Z > limit) {
+        notes.push(`In steady state the tire deflection amplitude exceeds the tire's static deflection ${limit.toPrecision(3)} m: `
+          + 'a real tire would leave the road (this linear model keeps it in contact).');
+      }
+    }
+    return { values: { w: quarterCarFrequencies(q), frf }, notes };
+  },
+  solve(p) {
+    const q = read(p);
+    const road = makeRoad(q, q.tEnd);
+    const [, wHop] = quarterCarFrequencies(q);
+    const bps = road.breakpoints.filter((b) => b > 0 && b < q.tEnd);
+    const A = road.amplitude > 0 ? road.amplitude : 1;
+    const fastest = Math.max(wHop, road.kind === 'bump' || road.kind === 'step' ? 0 : road.rate);
+    const u = road.height;
+    return integrate(
+      { rhs: quarterCarRhs(q, u), y0: [0, 0, 0, 0], tEnd: q.tEnd, scale: [A, A, A * wHop, A * wHop], breakpoints: bps,
+        shortestPeriod: (2 * Math.PI) / fastest },
+      ['body', 'wheel', 'road', 'bodyAcc', 'suspTravel', 'tireDefl'],
+      (t, y, out) => {
+        const ut = u(t);
+        out[0] = y[0]; out[1] = y[1]; out[2] = ut;
+        out[3] = bodyAcceleration(q, y);
+        out[4] = y[0] - y[1]; out[5] = y[1] - ut;
+      },
+    );
+  },
+};

@@ -1,0 +1,154 @@
+/**
+ * Quarter-car suspension (SI units), motions about static equilibrium (gravity left out):
+ *   mBody ÿ + cSusp (ẏ − ẋ) + kSusp (y − x) = 0
+ *   mWheel ẍ + cSusp (ẋ − ẏ) + kSusp (x − y) + kTire (x − u) = 0
+ *   y body (m), x wheel (m), u(t) road height under the tire (m), all from rest; masses kg, stiffnesses N/m,
+ *   cSusp N·s/m. State [y, x, ẏ, ẋ]. Channels: bodyAcc = ÿ, suspTravel = y − x, tireDefl = x − u.
+ * Steady response to u = U e^{iΩt}: (K − Ω² M + iΩ C)(Y, X) = (0, kTire U), with M = diag(mBody, mWheel),
+ * K = [[kSusp, −kSusp], [−kSusp, kSusp + kTire]], C = cSusp [[1, −1], [−1, 1]] (frequency-response.ts).
+ * The tire is a point-contact spring that can also pull: it would really leave the road once it is stretched
+ * beyond its static compression δst = (mBody + mWheel) g / kTire, i.e. when tireDefl > δst.
+ */
+import type { Rhs } from '../solvers/ode-types.ts';
+import type { Trajectory } from '../core/trajectory.ts';
+import { naturalFrequencies2, steadyState, type LinearSystem } from './frequency-response.ts';
+
+export interface QuarterCarParams {
+  mBody: number;
+  mWheel: number;
+  kSusp: number;
+  kTire: number;
+  cSusp: number;
+}
+
+/** Standard gravity (m/s²) for the tire's static deflection (the spec's default g). */
+export const G = 9.81;
+
+export function quarterCarSystem(p: QuarterCarParams): LinearSystem {
+  const { mBody, mWheel, kSusp, kTire, cSusp } = p;
+  return {
+    M: [[mBody, 0], [0, mWheel]],
+    C: [[cSusp, -cSusp], [-cSusp, cSusp]],
+    K: [[kSusp, -kSusp], [-kSusp, kSusp + kTire]],
+  };
+}
+
+/** Undamped natural frequencies [body, wheel hop] (rad/s). */
+export function quarterCarFrequencies(p: QuarterCarParams): [number, number] {
+  return naturalFrequencies2(p.mBody, p.mWheel, p.kSusp, -p.kSusp, p.kSusp + p.kTire);
+}
+
+/** ÿ from the state: the suspension force on the body over its mass. */
+export function bodyAcceleration(p: QuarterCarParams, y: ArrayLike<number>): number {
+  return -(p.cSusp * (y[2] - y[3]) + p.kSusp * (y[0] - y[1])) / p.mBody;
+}
+
+/** y' = f(t, y) for the state [y, x, ẏ, ẋ] on the road u(t). */
+export function quarterCarRhs(p: QuarterCarParams, road: (t: number) => number): Rhs {
+  const { mBody, mWheel, kSusp, kTire, cSusp } = p;
+  return (t, s, d) => {
+    const fs = cSusp * (s[2] - s[3]) + kSusp * (s[0] - s[1]); // suspension force on the body, downward +
+    d[0] = s[2];
+    d[1] = s[3];
+    d[2] = -fs / mBody;
+    d[3] = (fs - kTire * (s[1] - road(t))) / mWheel;
+  };
+}
+
+/** The 200 log-spaced road frequencies 0.1 … 200 rad/s of the spec's FRF. */
+export function frfOmegaGrid(count = 200, lo = 0.1, hi = 200): number[] {
+  const out: number[] = [];
+  const a = Math.log10(lo), b = Math.log10(hi);
+  for (let i = 0; i < count; i++) out.push(Math.pow(10, a + ((b - a) * i) / (count - 1)));
+  return out;
+}
+
+/** Body and wheel phasors per unit road amplitude at Ω; null at an undamped resonance (cSusp = 0). */
+export function roadTransfer(p: QuarterCarParams, Omega: number): { Y: [number, number]; X: [number, number] } | null {
+  const s = steadyState(quarterCarSystem(p), [0, p.kTire], Omega);
+  return s && { Y: [s.re[0], s.im[0]], X: [s.re[1], s.im[1]] };
+}
+
+/** |Y/U| and |X/U| on the given frequencies (Infinity at an exact undamped resonance). */
+export function quarterCarFrf(p: QuarterCarParams, Omega: readonly number[]): { Omega: number[]; Y: number[]; X: number[] } {
+  const Y: number[] = [], X: number[] = [];
+  for (const w of Omega) {
+    const r = roadTransfer(p, w);
+    Y.push(r ? Math.hypot(r.Y[0], r.Y[1]) : Infinity);
+    X.push(r ? Math.hypot(r.X[0], r.X[1]) : Infinity);
+  }
+  return { Omega: [...Omega], Y, X };
+}
+
+/** δst = (mBody + mWheel) g / kTire (m): how far the tire is compressed at rest. */
+export function staticTireDeflection(p: QuarterCarParams, g = G): number {
+  return ((p.mBody + p.mWheel) * g) / p.kTire;
+}
+
+/**
+ * The first time a sampled tire deflection exceeds `limit` (the wheel lifts off the road), linearly
+ * interpolated between the samples that bracket the crossing; null if it never does.
+ */
+export function firstExceedance(t: ArrayLike<number>, v: ArrayLike<number>, limit: number): number | null {
+  for (let i = 0; i < v.length; i++) {
+    if (v[i] > limit) {
+      if (i === 0) return t[0];
+      const f = (limit - v[i - 1]) / (v[i] - v[i - 1]);
+      return t[i - 1] + f * (t[i] - t[i - 1]);
+    }
+  }
+  return null;
+}
+
+/**
+ * The first time the trajectory's channel (default tireDefl) exceeds `limit`: a scan on `samples` intervals
+ * over [t0, tReached], then bisection on the dense output to 1e-9 of the span. A crossing that is in and out
+ * between two samples is missed, so the default grid is fine (the page may pass its own).
+ */
+export function firstLiftoff(traj: Trajectory, limit: number, channel = 'tireDefl', samples = 20000): number | null {
+  const t0 = traj.t0, t1 = traj.tReached;
+  const val = (t: number): number => traj.at(t)[channel];
+  if (val(t0) > limit) return t0;
+  let prev = t0;
+  for (let i = 1; i <= samples; i++) {
+    const t = t0 + ((t1 - t0) * i) / samples;
+    if (val(t) > limit) {
+      let lo = prev, hi = t;
+      while (hi - lo > 1e-9 * (t1 - t0 || 1)) {
+        const mid = 0.5 * (lo + hi);
+        if (val(mid) > limit) hi = mid; else lo = mid;
+      }
+      return hi;
+    }
+    prev = t;
+  }
+  return null;
+}
+
+/** Root mean square of a sampled series over its time span (trapezoidal rule on v², any spacing). */
+export function rmsOfSeries(t: ArrayLike<number>, v: ArrayLike<number>): number {
+  const n = Math.min(t.length, v.length);
+  if (n === 0) return 0;
+  if (n === 1 || t[n - 1] === t[0]) return Math.abs(v[0]);
+  let s = 0;
+  for (let i = 1; i < n; i++) s += 0.5 * (v[i - 1] * v[i - 1] + v[i] * v[i]) * (t[i] - t[i - 1]);
+  return Math.sqrt(s / (t[n - 1] - t[0]));
+}
+
+/**
+ * RMS of a channel over the solved run [t0, tReached], by composite Simpson's rule on `intervals` (even)
+ * intervals of the dense output: rmsOf(traj, 'bodyAcc') is the ride-comfort number, rmsOf(traj, 'tireDefl')
+ * the road-holding one.
+ */
+export function rmsOf(traj: Trajectory, channel: string, intervals = 20000): number {
+  const n = Math.max(2, intervals + (intervals % 2));
+  const t0 = traj.t0, t1 = traj.tReached;
+  if (!(t1 > t0)) return Math.abs(traj.at(t0)[channel]);
+  const h = (t1 - t0) / n;
+  let s = 0;
+  for (let i = 0; i <= n; i++) {
+    const v = traj.at(t0 + i * h)[channel];
+    s += (i === 0 || i === n ? 1 : i % 2 ? 4 : 2) * v * v;
+  }
+  return Math.sqrt(Math.max(0, (s * h) / 3 / (t1 - t0)));
+}
