@@ -7,7 +7,7 @@
  */
 import { defineConfig, type UserConfig } from 'vite';
 import { resolve } from 'node:path';
-import { pagesPlugin, classicScriptsPlugin } from './build/pages-plugin.ts';
+import { pagesPlugin, classicScriptsPlugin, katexWoff2Plugin } from './build/pages-plugin.ts';
 import { pageIds } from './build/page-list.ts';
 
 const root = import.meta.dirname;
@@ -36,7 +36,7 @@ for (const page of pageIds) {
 
 export default defineConfig({
   base: './',
-  plugins: [pagesPlugin(), classicScriptsPlugin()],
+  plugins: [pagesPlugin(), classicScriptsPlugin(), katexWoff2Plugin()],
   server: { open: false },
   build: { target: 'es2022' },
   environments,

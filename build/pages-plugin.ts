@@ -45,3 +45,18 @@ export function classicScriptsPlugin(): Plugin {
     },
   };
 }
+
+/**
+ * KaTeX's CSS lists woff2, woff and ttf for every font; every browser we support fetches woff2, so the other
+ * two only make the offline zip larger. Keep woff2 alone.
+ */
+export function katexWoff2Plugin(): Plugin {
+  return {
+    name: 'vl-katex-woff2',
+    enforce: 'pre',
+    transform(code, id) {
+      if (!/katex(\.min)?\.css($|\?)/.test(id)) return null;
+      return { code: code.replace(/,url\([^)]+\.woff\) format\("woff"\),url\([^)]+\.ttf\) format\("truetype"\)/g, ''), map: null };
+    },
+  };
+}

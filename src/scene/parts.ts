@@ -17,15 +17,15 @@ export function spring(stage: Stage, opts: { coils?: number; width?: number; cls
   };
 }
 
-export interface DashpotPart { set(x1: number, y1: number, x2: number, y2: number): void; show(on: boolean): void }
+export interface DashpotPart { set(x1: number, y1: number, x2: number, y2: number, rest: number): void; show(on: boolean): void }
 
 export function dashpot(stage: Stage, opts: { width?: number } = {}): DashpotPart {
   const g = svgEl('g', { class: 'part-dashpot' }, stage.layer);
   const cyl = svgEl('path', {}, g);
   const pis = svgEl('path', {}, g);
   return {
-    set(x1, y1, x2, y2) {
-      const d = dashpotPath(x1, y1, x2, y2, opts.width ?? 9);
+    set(x1, y1, x2, y2, rest) {
+      const d = dashpotPath(x1, y1, x2, y2, rest, opts.width ?? 9);
       cyl.setAttribute('d', d.cylinder);
       pis.setAttribute('d', d.piston);
     },

@@ -23,7 +23,7 @@ export interface SdofSceneOptions {
   showDashpot?: (p: Params) => boolean;
 }
 
-const W = 640, H = 230;
+const W = 640, H = 200;
 const WALL_X = 70, REST_X = 330, BLOCK_W = 84, BLOCK_H = 74, GROUND_Y = 170;
 const PX_PER_M = 1000; // geometry: 1 px per mm at gain 1
 
@@ -55,7 +55,7 @@ export function springDamperBlock(o: SdofSceneOptions): SceneSpec {
         const ySpring = showDash ? cy - 18 : cy;
         spr.set(left, ySpring, right, ySpring);
         dash.show(showDash);
-        dash.set(left, cy + 20, right, cy + 20);
+        dash.set(left, cy + 20, right, cy + 20, REST_X - BLOCK_W / 2 - WALL_X);
         restMark.set('▾ rest', REST_X, GROUND_Y - BLOCK_H - 10);
         const barM = niceLength(100 / k);
         bar.set(W - 190, 28, barM * k, `${formatValue(barM * 1000, 3)} mm`);

@@ -40,10 +40,10 @@ export function mountDemo(view: DemoView): DemoHandle {
   const notices = noticesArea(need('notices'));
   notices.set('url', parsed.notices);
 
-  let traj: Trajectory;
-  let derived: Derived;
-  let sampled: Sampled;
-  let frame: Frame;
+  let traj!: Trajectory;
+  let derived!: Derived;
+  let sampled!: Sampled;
+  let frame!: Frame;
   let t = page.t ?? 0;
 
   const panel = controlsPanel(model.params, model.presets ?? [], (key, value) => setParams({ ...page.params, [key]: value }),

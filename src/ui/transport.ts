@@ -1,6 +1,7 @@
 /** The time controls: play/pause, step, speed (0.25×–4×), loop, and a draggable time slider with a readout. */
 import { formatValue } from '../core/format.ts';
 import { h, uid } from './dom.ts';
+import { icon } from './icons.ts';
 
 export interface TransportHandlers {
   togglePlay(): void;
@@ -24,10 +25,10 @@ const SCRUB_STEPS = 2000;
 
 export function transport(handlers: TransportHandlers): Transport {
   const id = uid('time');
-  const play = h('button', { type: 'button', class: 'btn btn-play', 'aria-label': 'Play', 'data-action': 'play' }, '▶');
-  const back = h('button', { type: 'button', class: 'btn', 'aria-label': 'Step back', 'data-action': 'step-back' }, '⏮');
-  const fwd = h('button', { type: 'button', class: 'btn', 'aria-label': 'Step forward', 'data-action': 'step-forward' }, '⏭');
-  const reset = h('button', { type: 'button', class: 'btn', 'aria-label': 'Back to t = 0', 'data-action': 'reset' }, '⟲');
+  const play = h('button', { type: 'button', class: 'btn btn-play', 'aria-label': 'Play', 'data-action': 'play' }, icon('play'));
+  const back = h('button', { type: 'button', class: 'btn', 'aria-label': 'Step back', 'data-action': 'step-back' }, icon('back'));
+  const fwd = h('button', { type: 'button', class: 'btn', 'aria-label': 'Step forward', 'data-action': 'step-forward' }, icon('forward'));
+  const reset = h('button', { type: 'button', class: 'btn', 'aria-label': 'Back to t = 0', 'data-action': 'reset' }, icon('reset'));
   const speed = h('select', { class: 'speed', 'aria-label': 'Playback speed', 'data-action': 'speed' });
   for (const s of SPEEDS) speed.append(h('option', { value: String(s) }, `${s}×`));
   speed.value = '1';
@@ -57,7 +58,7 @@ export function transport(handlers: TransportHandlers): Transport {
       scrub.value = String(Math.round((t / (end || 1)) * SCRUB_STEPS));
       scrub.setAttribute('aria-valuetext', `${formatValue(t, 3)} s of ${formatValue(end, 3)} s`);
       readout.textContent = `t = ${t.toFixed(t < 10 ? 2 : 1)} s`;
-      play.textContent = playing ? '⏸' : '▶';
+      if (play.dataset.state !== String(playing)) { play.replaceChildren(icon(playing ? 'pause' : 'play')); play.dataset.state = String(playing); }
       play.setAttribute('aria-label', playing ? 'Pause' : 'Play');
       play.setAttribute('aria-pressed', String(playing));
     },

@@ -6,8 +6,9 @@ export const freeText: DemoText = {
   topics: ['natural frequency', 'damping ratio', 'under-, critically and overdamped motion', 'phase portrait'],
   category: 'sdof',
   equations: [
-    String.raw`m\ddot x + c\,\dot x + k\,x = 0,\qquad c = 2\zeta\sqrt{k m}`,
-    String.raw`\omega_n = \sqrt{k/m},\quad f_n = \frac{\omega_n}{2\pi},\quad \omega_d = \omega_n\sqrt{1-\zeta^2}\ \ (\zeta<1)`,
+    String.raw`m\ddot x + c\,\dot x + k\,x = 0`,
+    String.raw`c = 2\zeta\sqrt{k m},\qquad \omega_n = \sqrt{k/m}`,
+    String.raw`f_n = \frac{\omega_n}{2\pi},\qquad \omega_d = \omega_n\sqrt{1-\zeta^2}`,
   ],
   about: `<p>A rigid block of mass $m$ slides without friction; a linear spring $k$ and a viscous dashpot $c$ connect
   it to a fixed wall. The damping is given as the ratio $\zeta = c / (2\sqrt{km})$ of the coefficient to its

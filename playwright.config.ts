@@ -1,0 +1,36 @@
+/**
+ * Browser tests on Debian's Chromium, every spec run two ways: over http at a sub path, and from disk
+ * (file://, as the unzipped offline build). Run after `npm run build`.
+ */
+import { defineConfig } from '@playwright/test';
+import { pathToFileURL } from 'node:url';
+import { resolve } from 'node:path';
+
+export const HTTP_PORT = 4173;
+export const SUB_PATH = '/courses/vib/';
+
+export default defineConfig({
+  testDir: 'tests/e2e',
+  timeout: 30_000,
+  workers: 1,
+  retries: process.env.CI ? 1 : 0,
+  reporter: process.env.CI ? 'list' : 'line',
+  use: {
+    launchOptions: {
+      executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium',
+      args: ['--no-sandbox', '--disable-gpu', '--disable-dev-shm-usage', '--disable-background-networking',
+        '--disable-component-update', '--disable-sync', '--no-first-run'],
+    },
+    viewport: { width: 1280, height: 860 },
+  },
+  projects: [
+    { name: 'http', use: { baseURL: `http://127.0.0.1:${HTTP_PORT}${SUB_PATH}` } },
+    { name: 'file', use: { baseURL: pathToFileURL(resolve('dist')).href + '/' } },
+  ],
+  webServer: {
+    command: `node scripts/serve-dist.mjs ${HTTP_PORT} ${SUB_PATH}`,
+    url: `http://127.0.0.1:${HTTP_PORT}${SUB_PATH}index.html`,
+    reuseExistingServer: !process.env.CI,
+    stdout: 'ignore',
+  },
+});

@@ -1,0 +1,145 @@
+/** The `free` page end to end (issue: foundation). Runs over http at a sub path and from file://. */
+import { test, expect, demoState, openDemo, settledQuery } from './fixtures.ts';
+
+test('loads, shows the equation, readouts and moves at once', async ({ page, log }) => {
+  void log;
+  await page.goto('free.html');
+  await page.waitForFunction(() => window.vibrationLab !== undefined);
+  await expect(page.locator('.equations .katex').first()).toBeVisible();
+  await expect(page.locator('[data-readout="wn"]')).toHaveText('6.325 rad/s');
+  await expect(page.locator('[data-readout="regime"]')).toHaveText('underdamped');
+  const t0 = (await demoState(page)).t;
+  await page.waitForTimeout(400);
+  const s = await demoState(page);
+  expect(s.playing).toBe(true);
+  expect(s.t).toBeGreaterThan(t0);
+});
+
+test('keyboard on a slider changes the plot, the readouts and the URL', async ({ page, log }) => {
+  void log;
+  await openDemo(page, 'free');
+  const path = page.locator('[data-plot="x"] path.series');
+  const before = await path.getAttribute('d');
+  const k = page.locator('input.slider[data-key="k"]');
+  await k.focus();
+  await page.keyboard.press('ArrowRight');
+  expect(Number(await k.inputValue())).toBe(201);
+  await expect(page.locator('[data-readout="wn"]')).toHaveText(String(Number(Math.sqrt(201 / 5).toPrecision(4))) + ' rad/s');
+  expect((await settledQuery(page)).get('k')).toBe('201');
+  expect(await path.getAttribute('d')).not.toBe(before);
+  await page.keyboard.press('PageUp');
+  expect(Number(await k.inputValue())).toBeGreaterThan(201);
+  await page.keyboard.press('End');
+  expect(Number(await k.inputValue())).toBe(1000);
+  await expect(page.locator('[data-readout="wn"]')).toHaveText('14.14 rad/s');
+  await page.keyboard.press('Home');
+  expect(Number(await k.inputValue())).toBe(50);
+  await page.keyboard.press('PageDown');
+  expect(Number(await k.inputValue())).toBe(50);
+  expect((await settledQuery(page)).get('k')).toBe('50');
+});
+
+test('typed entry: beyond the slider is taken, outside the valid range is refused with a message', async ({ page, log }) => {
+  void log;
+  await openDemo(page, 'free');
+  const box = page.locator('input.num[data-key="k"]');
+  await box.fill('5000');
+  await box.press('Enter');
+  expect((await demoState(page)).params.k).toBe(5000);
+  await expect(page.locator('[data-readout="wn"]')).toHaveText('31.62 rad/s');
+  await box.fill('-3');
+  await box.press('Enter');
+  await expect(page.locator('[data-param="k"] .control-msg')).toContainText('(0, 1e9]');
+  expect((await demoState(page)).params.k).toBe(5000);
+  await box.fill('abc');
+  await box.press('Enter');
+  expect((await demoState(page)).params.k).toBe(5000);
+  await box.fill('0,5');
+  await page.locator('input.num[data-key="zeta"]').fill('0,5');
+  await page.locator('input.num[data-key="zeta"]').press('Enter');
+  expect((await demoState(page)).params.zeta).toBe(0.5);
+});
+
+test('scrubbing moves the block to the plotted x(t)', async ({ page, log }) => {
+  void log;
+  await openDemo(page, 'free', 'zeta=0.1&x0=0.08&t=0');
+  const scrub = page.locator('input.scrubber');
+  const read = async (): Promise<{ bx: number; cy: number; t: number }> => {
+    const bx = await page.locator('.part-block').evaluate((g) => Number(/translate\(([-\d.]+)/.exec(g.getAttribute('transform') ?? '')?.[1]));
+    const cy = Number(await page.locator('[data-plot="x"] .cursor-dot').getAttribute('cy'));
+    return { bx, cy, t: (await demoState(page)).t };
+  };
+  const pts = [];
+  for (const v of ['0', '300', '700', '1100']) {
+    await scrub.fill(v);
+    pts.push(await read());
+  }
+  expect(new Set(pts.map((p) => p.t)).size).toBe(4);
+  // The block's pixel position is an affine function of the plotted value: equal ratios of differences.
+  const r = (i: number): number => (pts[i].bx - pts[0].bx) / (pts[i].cy - pts[0].cy);
+  expect(Math.abs(pts[1].cy - pts[0].cy)).toBeGreaterThan(5);
+  expect(r(2)).toBeCloseTo(r(1), 1);
+  expect(r(3)).toBeCloseTo(r(1), 1);
+  // The block is displaced to the right (x > 0) when the plotted point is above the axis zero: negative ratio.
+  expect(r(1)).toBeLessThan(0);
+});
+
+test('reloading the URL restores the parameters and t', async ({ page, log }) => {
+  void log;
+  await openDemo(page, 'free', 'm=7&k=350&zeta=0.2&x0=-0.04&v0=0.3&t=1.25');
+  let s = await demoState(page);
+  expect(s.params).toMatchObject({ m: 7, k: 350, zeta: 0.2, x0: -0.04, v0: 0.3 });
+  expect(s.t).toBeCloseTo(1.25, 6);
+  expect(s.playing).toBe(false);
+  await page.locator('input.slider[data-key="m"]').focus();
+  await page.keyboard.press('ArrowRight');
+  const q = await settledQuery(page);
+  await page.reload();
+  await page.waitForFunction(() => window.vibrationLab !== undefined);
+  s = await demoState(page);
+  expect(s.params.m).toBe(Number(q.get('m')));
+  expect(s.params.k).toBe(350);
+  expect(s.t).toBeCloseTo(Number(q.get('t')), 6);
+  await expect(page.locator('input.num[data-key="k"]')).toHaveValue('350');
+});
+
+test('play advances t; Space toggles play; pause stops it', async ({ page, log }) => {
+  void log;
+  await openDemo(page, 'free');
+  expect((await demoState(page)).playing).toBe(false);
+  await page.locator('[data-action="play"]').click();
+  await page.waitForTimeout(300);
+  const s1 = await demoState(page);
+  expect(s1.playing).toBe(true);
+  expect(s1.t).toBeGreaterThan(0.1);
+  await page.locator('body').click({ position: { x: 5, y: 300 } });
+  await page.keyboard.press('Space');
+  const s2 = await demoState(page);
+  expect(s2.playing).toBe(false);
+  await page.waitForTimeout(200);
+  expect((await demoState(page)).t).toBe(s2.t);
+  await page.locator('[data-action="step-forward"]').click();
+  expect((await demoState(page)).t).toBeGreaterThan(s2.t);
+});
+
+test('a bad link value gets a visible notice and the default', async ({ page, log }) => {
+  void log;
+  await openDemo(page, 'free', 'k=-3&m=%3Cscript%3Ealert(1)%3C/script%3E&zeta=1e999&bogus=1&t=0');
+  const n = page.locator('#notices');
+  await expect(n).toContainText('k');
+  await expect(n).toContainText('unknown parameter');
+  const s = await demoState(page);
+  expect(s.params).toMatchObject({ k: 200, m: 5, zeta: 0.05 });
+  expect(await page.locator('script:not([src])').count()).toBe(0);
+  await expect(page.locator('[data-readout="wn"]')).toHaveText('6.325 rad/s');
+});
+
+test('the gallery links to the demo', async ({ page, log }) => {
+  void log;
+  await page.goto('index.html');
+  const link = page.locator('a[href="free.html"]');
+  await expect(link).toBeVisible();
+  await link.click();
+  await page.waitForFunction(() => window.vibrationLab !== undefined);
+  await expect(page.locator('h1')).toHaveText('Free vibration');
+});
