@@ -5,8 +5,11 @@
 import type { DemoModel } from '../core/demo-model.ts';
 import { free } from './free/definition.ts';
 import { beam } from './beam/definition.ts';
+import { twoDof } from './two-dof/definition.ts';
+import { threeDof } from './three-dof/definition.ts';
+import { coupledPendulums } from './coupled-pendulums/definition.ts';
 
-export const demos: readonly DemoModel[] = [free, beam];
+export const demos: readonly DemoModel[] = [free, beam, twoDof, threeDof, coupledPendulums];
 
 export function findDemo(id: string): DemoModel | undefined {
   return demos.find((d) => d.id === id);
