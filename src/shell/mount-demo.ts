@@ -17,6 +17,7 @@ import type { DemoView } from './demo-view.ts';
 import { buildPlots } from './build-plots.ts';
 import { urlWriter } from './url-sync.ts';
 import { installKeys } from './keys.ts';
+import { buildPanels } from './build-panels.ts';
 
 export interface DemoHandle {
   state(): { params: Params; t: number; playing: boolean; derived: Derived; frame: Frame; truncated: false | string };
@@ -56,6 +57,10 @@ export function mountDemo(view: DemoView): DemoHandle {
   const ro = readoutsView(model.derived);
   need('readouts').append(ro.el);
   const writeUrl = urlWriter(model);
+  const panels = buildPanels(view.panels ?? [], need('plots'), need('readouts'), {
+    setParams: (p) => setParams({ ...page.params, ...p }),
+    params: () => ({ ...page.params }),
+  });
 
   const clock = createClock({
     now: () => t,
@@ -85,6 +90,7 @@ export function mountDemo(view: DemoView): DemoHandle {
     notices.set('solve', traj.truncated ? [traj.truncated] : []);
     for (const p of plots) p.update({ params: page.params, derived, traj, sampled });
     ro.update(derived);
+    for (const p of panels) p.update(page.params, derived, traj);
     panel.show(page.params);
     bar.setRange(traj.tEnd);
     showTime(Math.min(t, traj.tReached), true);
@@ -97,6 +103,7 @@ export function mountDemo(view: DemoView): DemoHandle {
     frame = traj.at(t);
     sceneUpdate(page.params, frame, derived);
     for (const p of plots) p.cursor(frame);
+    for (const p of panels) p.frame?.(frame, page.params);
     bar.show(t, traj.tEnd, clock.playing());
     if (!clock.playing()) writeState();
   }

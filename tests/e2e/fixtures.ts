@@ -53,6 +53,5 @@ export async function settledQuery(page: Page): Promise<URLSearchParams> {
   return new URL(page.url()).searchParams;
 }
 
-declare global {
-  interface Window { vibrationLab?: { state(): { params: Record<string, number | string>; t: number; playing: boolean; derived: unknown; frame: Record<string, number> }; setTime(t: number): void } }
-}
+// window.vibrationLab is declared by src/shell/start-demo.ts (the page's handle).
+import type {} from '../../src/shell/start-demo.ts';

@@ -69,7 +69,7 @@ test('scrubbing moves the block to the plotted x(t)', async ({ page, log }) => {
     const cy = Number(await page.locator('[data-plot="x"] .cursor-dot').getAttribute('cy'));
     return { bx, cy, t: (await demoState(page)).t };
   };
-  const pts = [];
+  const pts: { bx: number; cy: number; t: number }[] = [];
   for (const v of ['0', '300', '700', '1100']) {
     await scrub.fill(v);
     pts.push(await read());
