@@ -6,6 +6,9 @@
  * solved by cyclic Jacobi (symmetric-eigen.ts); then φ = L⁻ᵀ y. The φ so obtained are M-orthogonal
  * (φᵢᵀ M φⱼ = yᵢᵀ yⱼ = 0 for i ≠ j), also for repeated eigenvalues, because Jacobi's y are orthonormal.
  *
+ * Accuracy: each λ carries an absolute error of a few ε·λmax (forming K and A already costs that), so ω_min
+ * is good to about ε (ω_max/ω_min)² relative: 1e-12 inside the chain sliders, 1e-6 for stiffness ratios ~1e11.
+ *
  * Output convention (spec, "Mode shapes"): ascending ω; modes[r][dof], each scaled so that its entry of
  * largest magnitude (the first such on a tie) is +1.
  */
