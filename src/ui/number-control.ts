@@ -6,6 +6,7 @@ import { checkValue, describeRange, type NumberParam } from '../core/param.ts';
 import { formatInput, formatValue } from '../core/format.ts';
 import { h, uid } from './dom.ts';
 import { sliderScale } from './slider-scale.ts';
+import { symbolEl, symbolText } from './symbol.ts';
 
 export interface Control {
   key: string;
@@ -24,13 +25,13 @@ export function numberControl(d: NumberParam, onChange: (v: number) => void): Co
   });
   const text = h('input', {
     type: 'text', inputmode: 'decimal', class: 'num', 'data-key': d.key, spellcheck: 'false', autocomplete: 'off',
-    'aria-label': `${d.label} (${d.symbol}) value${d.unit ? ` in ${d.unit}` : ''}`, size: 8,
+    'aria-label': `${d.label} (${symbolText(d.symbol)}) value${d.unit ? ` in ${d.unit}` : ''}`, size: 8,
   });
   const msg = h('p', { class: 'control-msg', id: `${id}-msg`, 'aria-live': 'polite' });
   const el = h('div', { class: 'control control-number', 'data-param': d.key },
     h('label', { for: id, class: 'control-label' },
       h('span', { class: 'label-text' }, d.label), ' ',
-      h('span', { class: 'symbol' }, d.symbol),
+      symbolEl(d.symbol),
       d.unit ? h('span', { class: 'unit' }, ` [${d.unit}]`) : null),
     h('div', { class: 'control-row' }, range, text),
     msg);
@@ -54,7 +55,7 @@ export function numberControl(d: NumberParam, onChange: (v: number) => void): Co
   const commit = (): void => {
     const c = checkValue(d, text.value);
     if (!c.ok) {
-      msg.textContent = `${d.symbol || d.key} must be ${describeRange(d)}; kept ${formatValue(current)}${unit}.`;
+      msg.textContent = `${symbolText(d.symbol) || d.key} must be ${describeRange(d)}; kept ${formatValue(current)}${unit}.`;
       el.classList.add('invalid');
       text.setAttribute('aria-invalid', 'true');
       return;

@@ -2,6 +2,7 @@
 import type { Derived, DerivedDesc, DerivedValue } from '../core/demo-model.ts';
 import { formatValue } from '../core/format.ts';
 import { h } from './dom.ts';
+import { symbolEl } from './symbol.ts';
 
 export interface Readouts {
   el: HTMLElement;
@@ -16,7 +17,7 @@ export function readouts(descs: readonly DerivedDesc[]): Readouts {
     const dd = h('dd', { 'data-readout': d.key });
     cells.set(d.key, dd);
     dl.append(h('div', { class: 'readout' },
-      h('dt', {}, h('span', { class: 'label-text' }, d.label), d.symbol ? h('span', { class: 'symbol' }, ` ${d.symbol}`) : null),
+      h('dt', {}, h('span', { class: 'label-text' }, d.label), d.symbol ? ' ' : null, d.symbol ? symbolEl(d.symbol) : null),
       dd));
   }
   const notes = h('ul', { class: 'readout-notes' });

@@ -20,8 +20,8 @@ export const free: DemoModel = {
     num('m', 'Mass', 'm', 'kg', [1, 20], 5, '(0, 1e6]', { step: 0.1 }),
     num('k', 'Stiffness', 'k', 'N/m', [50, 1000], 200, '(0, 1e9]', { step: 1 }),
     num('zeta', 'Damping ratio', 'ζ', '', [0, 2], 0.05, '[0, 100]', { step: 0.01 }),
-    num('x0', 'Initial displacement', 'x₀', 'm', [-0.1, 0.1], 0.05, '[-10, 10]', { step: 0.001 }),
-    num('v0', 'Initial velocity', 'v₀', 'm/s', [-1, 1], 0, '[-100, 100]', { step: 0.01 }),
+    num('x0', 'Initial displacement', 'x_0', 'm', [-0.1, 0.1], 0.05, '[-10, 10]', { step: 0.001 }),
+    num('v0', 'Initial velocity', 'v_0', 'm/s', [-1, 1], 0, '[-100, 100]', { step: 0.01 }),
     num('tEnd', 'Duration', 't_end', 's', [1, 30], 5, '(0, 1000]', { step: 0.5 }),
   ],
   channels: [
@@ -29,11 +29,11 @@ export const free: DemoModel = {
     { key: 'v', label: 'Velocity', symbol: 'v', unit: 'm/s' },
   ],
   derived: [
-    { key: 'wn', label: 'Natural frequency', symbol: 'ωn', unit: 'rad/s' },
-    { key: 'fn', label: 'Natural frequency', symbol: 'fn', unit: 'Hz' },
-    { key: 'Tn', label: 'Natural period', symbol: 'Tn', unit: 's' },
+    { key: 'wn', label: 'Natural frequency', symbol: 'ω_n', unit: 'rad/s' },
+    { key: 'fn', label: 'Natural frequency', symbol: 'f_n', unit: 'Hz' },
+    { key: 'Tn', label: 'Natural period', symbol: 'T_n', unit: 's' },
     { key: 'c', label: 'Damping coefficient', symbol: 'c', unit: 'N·s/m' },
-    { key: 'wd', label: 'Damped frequency', symbol: 'ωd', unit: 'rad/s' },
+    { key: 'wd', label: 'Damped frequency', symbol: 'ω_d', unit: 'rad/s' },
     { key: 'regime', label: 'Regime', symbol: '', unit: '' },
   ],
   derive(p) {
