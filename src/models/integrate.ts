@@ -20,8 +20,14 @@ export interface TimeSystem {
   maxSteps?: number;
 }
 
-/** The largest number of integrator steps one solve may take (about 20 ms and 10 MB at most). */
-export const STEP_CAP = 50_000;
+/**
+ * The largest number of integrator steps one solve may take: the dense output keeps 5·n numbers a step, so the
+ * cap holds it to about 3 million numbers (24 MB) — 300 000 steps for one mass, 100 000 for three — which covers
+ * every setting inside the slider ranges and ends a solve in well under a second.
+ */
+export function stepCap(dimension: number): number {
+  return Math.max(50_000, Math.floor(3e6 / (5 * Math.max(1, dimension))));
+}
 
 export function integrate(sys: TimeSystem, channels: readonly string[], map: ChannelMap): Trajectory {
   const n = sys.y0.length;
@@ -35,23 +41,23 @@ export function integrate(sys: TimeSystem, channels: readonly string[], map: Cha
     rtol: DEFAULT_RTOL,
     atol,
     breakpoints: bps,
-    maxSteps: sys.maxSteps ?? STEP_CAP,
+    maxSteps: sys.maxSteps ?? stepCap(n),
   });
   const segmentOf = (t: number): number => {
     let s = 0;
     while (s < bps.length && t >= bps[s]) s++;
     return s;
   };
-  return fromOde(sol, channels, map, segmentOf, sol.truncated ? truncationNotice(sol.truncated, sol.tReached, sys) : false);
+  return fromOde(sol, channels, map, segmentOf, sol.truncated ? truncationNotice(sol.truncated, sol.tReached, sys, sys.maxSteps ?? stepCap(n)) : false);
 }
 
-export function truncationNotice(reason: string, tReached: number, sys: Pick<TimeSystem, 'tEnd' | 'shortestPeriod'>): string {
+export function truncationNotice(reason: string, tReached: number, sys: Pick<TimeSystem, 'tEnd' | 'shortestPeriod'>, cap: number): string {
   const shown = `showing the first ${round(tReached)} s of ${round(sys.tEnd)} s`;
   if (reason.startsWith('step cap') && sys.shortestPeriod && Number.isFinite(sys.shortestPeriod)) {
     const cycles = sys.tEnd / sys.shortestPeriod;
     return `This combination needs about ${roundCount(cycles)} oscillations in the time shown, more than one solve is allowed to compute; ${shown}. Shorten the duration or lower the frequency.`;
   }
-  if (reason.startsWith('step cap')) return `The solve needed more than ${STEP_CAP} steps; ${shown}.`;
+  if (reason.startsWith('step cap')) return `The solve needed more than ${cap.toLocaleString('en-US')} steps; ${shown}.`;
   return `The solution stopped (${reason}); ${shown}.`;
 }
 
