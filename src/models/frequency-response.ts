@@ -18,25 +18,31 @@ export interface Phasors {
 }
 
 /**
- * Solve (Ar + i Ai) x = br + i bi. Returns null when the matrix is singular (a zero pivot): for a
- * dynamic stiffness that means Ω is exactly a natural frequency of an undamped system.
+ * Solve (Ar + i Ai) x = br + i bi. Returns null when the matrix is singular to working precision: a pivot
+ * below 8 ε max|A_ij| is indistinguishable from zero (the solution's rounding error would exceed ~10 %). For a
+ * dynamic stiffness that means Ω is a natural frequency of an undamped system, up to rounding.
  */
 export function solveComplex(Ar: Matrix, Ai: Matrix, br: ArrayLike<number>, bi: ArrayLike<number>): Phasors | null {
   const n = br.length;
   const w = n + 1;
   // Augmented working copy [A | b], real and imaginary parts.
   const r = new Float64Array(n * w), m = new Float64Array(n * w);
+  let norm = 0;
   for (let i = 0; i < n; i++) {
-    for (let j = 0; j < n; j++) { r[i * w + j] = Ar[i][j]; m[i * w + j] = Ai[i][j]; }
+    for (let j = 0; j < n; j++) {
+      r[i * w + j] = Ar[i][j]; m[i * w + j] = Ai[i][j];
+      norm = Math.max(norm, Math.hypot(Ar[i][j], Ai[i][j]));
+    }
     r[i * w + n] = br[i]; m[i * w + n] = bi[i];
   }
+  const tiny = 8 * Number.EPSILON * norm;
   for (let c = 0; c < n; c++) {
     let p = c, best = -1;
     for (let i = c; i < n; i++) {
       const a = Math.hypot(r[i * w + c], m[i * w + c]);
       if (a > best) { best = a; p = i; }
     }
-    if (!(best > 0) || !Number.isFinite(best)) return null;
+    if (!(best > tiny) || !Number.isFinite(best)) return null;
     if (p !== c) {
       for (let j = c; j < w; j++) {
         const tr = r[c * w + j]; r[c * w + j] = r[p * w + j]; r[p * w + j] = tr;

@@ -102,7 +102,7 @@ export function firstExceedance(t: ArrayLike<number>, v: ArrayLike<number>, limi
 
 /**
  * The first time the trajectory's channel (default tireDefl) exceeds `limit`: a scan on `samples` intervals
- * over [t0, tReached], then bisection on the dense output to 1e-9 of the span. A crossing that is in and out
+ * over [t0, tReached], then bisection on the dense output to machine precision. A crossing that is in and out
  * between two samples is missed, so the default grid is fine (the page may pass its own).
  */
 export function firstLiftoff(traj: Trajectory, limit: number, channel = 'tireDefl', samples = 20000): number | null {
@@ -114,8 +114,9 @@ export function firstLiftoff(traj: Trajectory, limit: number, channel = 'tireDef
     const t = t0 + ((t1 - t0) * i) / samples;
     if (val(t) > limit) {
       let lo = prev, hi = t;
-      while (hi - lo > 1e-9 * (t1 - t0 || 1)) {
+      for (let k = 0; k < 200; k++) {
         const mid = 0.5 * (lo + hi);
+        if (mid <= lo || mid >= hi) break; // adjacent doubles: the crossing is found to machine precision
         if (val(mid) > limit) hi = mid; else lo = mid;
       }
       return hi;

@@ -17,7 +17,8 @@ function read(p: Params): Read {
 
 // The presets use the default main system m1 = 1 kg, k1 = 200 N/m (ωp = √200 rad/s), μ = 0.2; for another
 // m1, k1, mu the page computes the Den Hartog values with denHartogParams(m1, k1, mu).
-const BASE = { m1: 1, k1: 200, mu: 0.2, F0: 10, tEnd: 10 };
+// Presets are merged into the current parameters, so each carries the main system it is tuned for.
+const BASE = { m1: 1, k1: 200, mu: 0.2 };
 const WP = Math.sqrt(BASE.k1 / BASE.m1);
 const DH = denHartogParams(BASE.m1, BASE.k1, BASE.mu);
 

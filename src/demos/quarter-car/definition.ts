@@ -25,15 +25,15 @@ function read(p: Params): Read {
   };
 }
 
-const ROAD_DEFAULTS = { road: 'sine', Z: 0.05, Omega: 3, tEnd: 20, speed: 15, bumpLength: 0.5, roadClass: 'C', seed: 1 };
-
+// Presets are merged into the current parameters (the shell applies { ...current, ...preset }): the cars
+// change only the vehicle, so the chosen road stays.
 const presets: readonly Preset[] = [
   {
     id: 'original',
     label: 'Original',
     description: 'The original demonstration\'s car (2000 kg body, 250 kg wheel, 80 kN/m, 800 kN/m, 10 kN·s/m) on its 1 m sine road. '
       + 'Its default Ω = 0 showed nothing moving, so Ω = 3 rad/s here.',
-    params: { mBody: 2000, mWheel: 250, kSusp: 8e4, kTire: 8e5, cSusp: 1e4, ...ROAD_DEFAULTS, Z: 1 },
+    params: { mBody: 2000, mWheel: 250, kSusp: 8e4, kTire: 8e5, cSusp: 1e4, road: 'sine', Z: 1, Omega: 3 },
   },
   {
     // One corner of a ~1600 kg mid-size sedan. Gillespie, "Fundamentals of Vehicle Dynamics" (SAE 1992), ch. 5:
@@ -44,7 +44,7 @@ const presets: readonly Preset[] = [
     label: 'Sedan',
     description: 'One corner of a mid-size sedan: 400 kg body, 40 kg wheel, 20 kN/m spring, 200 kN/m tire, 1.7 kN·s/m damper '
       + '(body 1.1 Hz, wheel hop 11.8 Hz, 30 % damping).',
-    params: { mBody: 400, mWheel: 40, kSusp: 2e4, kTire: 2e5, cSusp: 1700, ...ROAD_DEFAULTS },
+    params: { mBody: 400, mWheel: 40, kSusp: 2e4, kTire: 2e5, cSusp: 1700 },
   },
   {
     // A stiffer, lighter sports car corner (same source): ride frequency 1.5–2 Hz and more damping.
@@ -53,7 +53,7 @@ const presets: readonly Preset[] = [
     label: 'Sports car',
     description: 'One corner of a sports car: 300 kg body, 40 kg wheel, 35 kN/m spring, 230 kN/m tire, 2.6 kN·s/m damper '
       + '(body 1.7 Hz, wheel hop 12.9 Hz, 40 % damping).',
-    params: { mBody: 300, mWheel: 40, kSusp: 3.5e4, kTire: 2.3e5, cSusp: 2600, ...ROAD_DEFAULTS },
+    params: { mBody: 300, mWheel: 40, kSusp: 3.5e4, kTire: 2.3e5, cSusp: 2600 },
   },
 ];
 

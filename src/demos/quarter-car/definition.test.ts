@@ -1,0 +1,159 @@
+import { describe, it, expect } from 'vitest';
+import { readFileSync } from 'node:fs';
+import path from 'node:path';
+import { quarterCar } from './definition.ts';
+import { defaults, type Params } from '../../core/param.ts';
+import { resolveParams } from '../../core/resolve.ts';
+import { sampleGrid } from '../../core/trajectory.ts';
+import { runSim } from '../../cli/sim.ts';
+import { firstLiftoff, quarterCarFrequencies, rmsOf, rmsOfSeries, staticTireDeflection } from '../../models/quarter-car.ts';
+
+const shared = path.resolve(__dirname, '../../../../shared');
+const ref = JSON.parse(readFileSync(path.join(shared, 'reference/I_quarter_car.json'), 'utf8'));
+const spec = readFileSync(path.join(shared, 'spec/demos.md'), 'utf8');
+const section = spec.slice(spec.indexOf('## quarter-car'), spec.indexOf('## absorber'));
+const rows = section.split('\n').filter((l) => /^\| `?\w/.test(l) && !l.startsWith('| key')).map((l) => l.split('|').slice(1, -1).map((c) => c.trim()));
+const p0 = defaults(quarterCar.params);
+const withP = (q: Params): Params => ({ ...p0, ...q });
+
+function cli(args: string[]): { code: number; out: string; err: string } {
+  let out = '', err = '';
+  const code = runSim(['quarter-car', ...args], { out: (s) => { out += s; }, err: (s) => { err += s; } });
+  return { code, out, err };
+}
+
+describe('quarter-car definition against the spec', () => {
+  it('has every key of the spec table with its default and valid range', () => {
+    expect(quarterCar.params.map((d) => d.key)).toEqual(rows.map((r) => r[0]));
+    for (const [key, , , , dflt, valid] of rows) {
+      const d = quarterCar.params.find((x) => x.key === key)!;
+      if (d.kind === 'word') {
+        expect(d.default).toBe(dflt);
+        continue;
+      }
+      expect(d.default).toBe(Number(dflt));
+      const m = /^([[(])([^,]+), ([^\]]+)([\])])$/.exec(valid);
+      if (m) {
+        expect([d.min.open, d.min.value, d.max.value, d.max.open]).toEqual([m[1] === '(', Number(m[2]), Number(m[3]), m[4] === ')']);
+      } else {
+        expect(valid).toBe('integers 0–2³¹');
+        expect([d.integer, d.min.value, d.max.value]).toEqual([true, 0, 2 ** 31]);
+      }
+    }
+    const word = (k: string): readonly string[] => { const d = quarterCar.params.find((x) => x.key === k)!; return d.kind === 'word' ? d.words : []; };
+    expect(word('road')).toEqual(['sine', 'bump', 'step', 'random']);
+    expect(word('roadClass')).toEqual(['A', 'B', 'C', 'D', 'E']);
+  });
+
+  it('has the spec\'s channels and derived values', () => {
+    const ch = /Channels:([\s\S]*?)Derived:/.exec(section)![1].match(/`(\w+)`/g)!.map((s) => s.slice(1, -1));
+    expect(quarterCar.channels.map((c) => c.key)).toEqual(ch);
+    expect(quarterCar.derived.map((d) => d.key)).toEqual(['w', 'frf']);
+    const v = quarterCar.derive(p0).values;
+    const frf = v.frf as { Omega: number[]; Y: number[]; X: number[] };
+    expect(Object.keys(frf)).toEqual(['Omega', 'Y', 'X']);
+    expect(frf.Omega.length).toBe(200);
+    expect(frf.Omega[0]).toBeCloseTo(0.1, 14);
+    expect(frf.Omega[199]).toBeCloseTo(200, 11);
+    ref.undamped_natural_frequencies.forEach((m: { omega_rad_s: number }, i: number) =>
+      expect(Math.abs((v.w as number[])[i] / m.omega_rad_s - 1)).toBeLessThan(1e-9));
+  });
+});
+
+describe('quarter-car time histories (reference I, Z = 1 m sine road)', () => {
+  for (const c of ref.cases) {
+    it(`${c.id} (${c.label}): body, wheel, bodyAcc within e ≤ 1e-6`, () => {
+      const P = c.parameters;
+      const traj = quarterCar.solve(withP({ mBody: P.m1, mWheel: P.m2, kSusp: P.k1, kTire: P.k2, cSusp: P.b, road: 'sine', Z: P.Z, Omega: P.Omega_rad_s, tEnd: c.time.t1 }));
+      expect(traj.truncated).toBe(false);
+      for (const [ours, theirs] of [['body', 'y'], ['wheel', 'x'], ['bodyAcc', 'y_ddot']]) {
+        const r: number[] = c.values[theirs];
+        const peak = Math.max(...r.map(Math.abs));
+        let worst = 0;
+        c.t.forEach((t: number, i: number) => { worst = Math.max(worst, Math.abs(traj.at(t)[ours] - r[i])); });
+        expect(worst / peak).toBeLessThan(1e-6);
+      }
+      const f = traj.at(7.3);
+      expect(f.road).toBeCloseTo(P.Z * Math.sin(P.Omega_rad_s * 7.3), 14);
+      expect(f.suspTravel).toBe(f.body - f.wheel);
+      expect(f.tireDefl).toBe(f.wheel - f.road);
+    });
+  }
+});
+
+describe('quarter-car roads and odd inputs', () => {
+  it('every road type, class and preset gives finite output that moves', () => {
+    const cases: Params[] = [
+      ...['sine', 'bump', 'step', 'random'].map((road) => withP({ road })),
+      ...['A', 'E'].map((roadClass) => withP({ road: 'random', roadClass, seed: 2 ** 31 })),
+      ...(quarterCar.presets ?? []).map((pr) => withP({ ...pr.params, road: 'bump' })),
+    ];
+    for (const p of cases) {
+      const { series } = sampleGrid(quarterCar.solve(p), 0.01);
+      for (const ch of quarterCar.channels) {
+        expect(series[ch.key].every(Number.isFinite)).toBe(true);
+      }
+      expect(Math.max(...series.body.map(Math.abs))).toBeGreaterThan(1e-4);
+    }
+  });
+
+  it('the kerb leaves the body and wheel at Z (static equilibrium on the raised road)', () => {
+    const traj = quarterCar.solve(withP({ road: 'step', Z: 0.1, tEnd: 30 }));
+    const f = traj.at(30);
+    expect(f.body).toBeCloseTo(0.1, 6);
+    expect(f.wheel).toBeCloseTo(0.1, 6);
+    expect(f.road).toBe(0.1);
+  });
+
+  it('rms and lift-off helpers work on a solved run', () => {
+    const traj = quarterCar.solve(withP({ road: 'bump', Z: 0.1, speed: 20 }));
+    const { t, series } = sampleGrid(traj, 0.0005);
+    expect(Math.abs(rmsOf(traj, 'bodyAcc') / rmsOfSeries(t, series.bodyAcc) - 1)).toBeLessThan(1e-3);
+    const limit = staticTireDeflection({ mBody: 2000, mWheel: 250, kSusp: 8e4, kTire: 8e5, cSusp: 1e4 });
+    const tl = firstLiftoff(traj, limit);
+    expect(tl).not.toBeNull();
+    expect(traj.at(tl!).tireDefl).toBeCloseTo(limit, 8);
+    expect(tl!).toBeGreaterThan(0.5);
+    expect(firstLiftoff(quarterCar.solve(withP({ road: 'bump', Z: 0.001 })), limit)).toBeNull();
+  });
+
+  it('presets are valid, "original" is the reference car on a 1 m road, the cars have textbook frequencies', () => {
+    for (const pr of quarterCar.presets ?? []) expect(resolveParams(quarterCar, Object.entries(pr.params)).errors).toEqual([]);
+    const by = Object.fromEntries((quarterCar.presets ?? []).map((pr) => [pr.id, pr.params]));
+    const P = ref.cases[0].parameters;
+    expect(by.original).toMatchObject({ mBody: P.m1, mWheel: P.m2, kSusp: P.k1, kTire: P.k2, cSusp: P.b, road: 'sine', Z: 1 });
+    for (const id of ['sedan', 'sports']) {
+      const q = by[id] as Record<string, number>;
+      const [wb, wh] = quarterCarFrequencies({ mBody: q.mBody, mWheel: q.mWheel, kSusp: q.kSusp, kTire: q.kTire, cSusp: q.cSusp });
+      expect(wb / (2 * Math.PI)).toBeGreaterThan(0.9);
+      expect(wb / (2 * Math.PI)).toBeLessThan(2);
+      expect(wh / (2 * Math.PI)).toBeGreaterThan(9);
+      expect(wh / (2 * Math.PI)).toBeLessThan(15);
+      const zeta = q.cSusp / (2 * Math.sqrt(q.kSusp * q.mBody));
+      expect(zeta).toBeGreaterThan(0.2);
+      expect(zeta).toBeLessThan(0.45);
+      expect(q.mBody).toBeGreaterThanOrEqual(250);
+      expect(q.mBody).toBeLessThanOrEqual(450);
+    }
+  });
+
+  it('odd CLI inputs print clean JSON (no NaN), and a very long solve ends with the truncation notice', () => {
+    for (const args of [['Omega=0'], ['Z=0'], ['road=random', 'speed=100', 'tEnd=5'], ['road=step', 'speed=100'], ['cSusp=0', 'Omega=6.0270820875306'],
+      ['tEnd=1000', '--dt=0.5'], ['road=bump', 'bumpLength=100', 'speed=1']]) {
+      const r = cli(args);
+      expect(r.err).toBe('');
+      expect(r.code).toBe(0);
+      expect(r.out).not.toMatch(/NaN|Infinity/);
+      const j = JSON.parse(r.out);
+      for (const s of Object.values(j.series) as number[][]) expect(s.every(Number.isFinite)).toBe(true);
+    }
+    const zero = JSON.parse(cli(['Omega=0']).out);
+    expect(Math.max(...zero.series.body.map(Math.abs))).toBe(0);
+    const long = JSON.parse(cli(['cSusp=0', 'tEnd=1000', '--dt=0.5']).out);
+    expect(long.truncated).toMatch(/showing the first/);
+    expect(long.notes).toContain(long.truncated);
+    expect(cli(['roadClass=F']).code).toBe(2);
+    expect(cli(['seed=1.5']).code).toBe(2);
+    expect(cli(['seed=2147483649']).code).toBe(2);
+  });
+});
