@@ -2,8 +2,8 @@ import { describe, it, expect } from 'vitest';
 import { readFileSync } from 'node:fs';
 import path from 'node:path';
 import {
-  absorberFrequencies, absorberFrf, absorberRGrid, absorberRhs, absorberSteady, denHartogOptimum, denHartogParams, fixedPoints,
-  type AbsorberParams,
+  absorberFrequencies, absorberFrf, absorberRGrid, absorberRhs, absorberSteady, denHartogCurves, denHartogOptimum, denHartogParams,
+  fixedPoints, type AbsorberParams,
 } from './absorber.ts';
 
 const ref = JSON.parse(readFileSync(path.resolve(__dirname, '../../../shared/reference/J_tuned_absorber.json'), 'utf8'));
@@ -133,6 +133,20 @@ describe('Den Hartog optimum', () => {
     // At a kink (the two peaks cross) the value is only first-order in ζ: compare it at the reference's ζ.
     expect(rel(worstPeak(zRef), DH.max_X1_over_xst_at_numerical_zeta)).toBeLessThan(1e-9);
     expect(worstPeak(z)).toBeLessThan(worstPeak(opt.zeta));
+  });
+});
+
+describe('Den Hartog curves for the page', () => {
+  it('are dimensionless: the optimum curve is the reference table, and all three cross at P and Q', () => {
+    const { f, zeta } = denHartogOptimum(DH.mu);
+    const c = denHartogCurves(DH.mu, f, zeta, DH.frf_g);
+    DH.frf_g.forEach((_: number, i: number) => expect(rel(c.damped[i], DH.X1_over_xst[i])).toBeLessThan(1e-9));
+    const at = denHartogCurves(DH.mu, f, zeta, [c.P.r, c.Q.r]);
+    for (const k of ['undamped', 'damped', 'locked'] as const) {
+      expect(rel(at[k][0], c.P.height)).toBeLessThan(1e-9);
+      expect(rel(at[k][1], c.Q.height)).toBeLessThan(1e-9);
+    }
+    expect(c.undamped.every((x) => x >= 0)).toBe(true);
   });
 });
 

@@ -115,3 +115,22 @@ export function fixedPoints(mu: number, f: number): { P: { r: number; height: nu
   const at = (r2: number) => ({ r: Math.sqrt(r2), height: 1 / Math.abs(1 - (1 + mu) * r2) });
   return { P: at(small), Q: at(big) };
 }
+
+/** The parameters of a dimensionless absorber (m1 = 1 kg, k1 = 1 N/m, so ωp = 1) with mass ratio μ, tuning f, damping ζ. */
+export function dimensionlessAbsorber(mu: number, f: number, zeta: number): AbsorberParams {
+  return { m1: 1, k1: 1, mu, k2: mu * f * f, c2: 2 * zeta * mu };
+}
+
+/**
+ * Den Hartog's picture for the page: |X1|/xst over r for the undamped absorber (ζ = 0), the damped one (ζ) and
+ * the locked pair (ζ → ∞, 1/|1 − (1 + μ) r²|), and the fixed points P, Q every damped curve passes through.
+ * Unbounded values (the undamped curve at its resonances) are Infinity.
+ */
+export function denHartogCurves(mu: number, f: number, zeta: number, r: readonly number[] = absorberRGrid()): {
+  r: number[]; undamped: number[]; damped: number[]; locked: number[]; P: { r: number; height: number }; Q: { r: number; height: number };
+} {
+  const und = absorberFrf(dimensionlessAbsorber(mu, f, 0), r).X1.map(Math.abs);
+  const damped = zeta > 0 ? absorberFrf(dimensionlessAbsorber(mu, f, zeta), r).X1 : und;
+  const locked = r.map((ri) => 1 / Math.abs(1 - (1 + mu) * ri * ri));
+  return { r: [...r], undamped: und, damped, locked, ...fixedPoints(mu, f) };
+}
