@@ -58,12 +58,15 @@ export function demoBody(model: DemoModel): string {
     <div class="toolbar" id="toolbar"></div>
   </div>
   <div id="notices" class="notices" role="status" aria-live="polite"></div>
+  <p id="status" class="status" role="status" aria-live="polite"></p>
+  <p id="scene-description" class="visually-hidden" aria-live="polite"></p>
   <div class="layout">
     <section class="controls" id="controls" aria-label="Parameters"></section>
     <section class="stage" aria-label="Simulation">
       <div id="scene" class="scene"></div>
       <div id="transport" class="transport"></div>
       <div id="plots" class="plots"></div>
+      <div id="teaching" class="teaching"></div>
     </section>
     <aside class="info">
       <section class="readouts-box" aria-labelledby="readouts-h"><h2 id="readouts-h">Results</h2><div id="readouts"></div></section>
@@ -77,6 +80,7 @@ export function demoBody(model: DemoModel): string {
     </aside>
   </div>
 </main>
+${t.instructor ? `<template id="instructor-note">${renderTexIn(t.instructor)}</template>` : ''}
 ${footer()}`;
 }
 

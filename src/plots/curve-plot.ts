@@ -8,6 +8,7 @@ import { FAINT, seriesStyle, type SeriesStyle } from './series-style.ts';
 import { svgEl } from '../scene/svg.ts';
 import type { Curve, CurvePlotSpec } from './plot-types.ts';
 import type { PlotData, PlotView } from './plot-view.ts';
+import { unitView, SI_UNITS } from '../core/display-units.ts';
 
 function styleOf(c: Curve, i: number): SeriesStyle {
   if (c.style === 'faint') return FAINT;
@@ -29,18 +30,22 @@ export function curvePlot(container: HTMLElement, spec: CurvePlotSpec): PlotView
       curves = spec.curves(data.params, data.derived);
       const markers = spec.markers?.(data.params, data.derived) ?? [];
       const logX = spec.x.scale === 'log', logY = spec.y.scale === 'log';
-      const xd = spec.xDomain?.(data.params) ?? extent(curves.flatMap((c) => Array.from(c.x)), 0, logX);
-      const yd = spec.yDomain?.(data.params) ?? extent([...curves.flatMap((c) => Array.from(c.y)), ...markers.map((m) => m.y)], 0.08, logY);
+      const ux = unitView('', spec.x.unit, data.units ?? SI_UNITS), uy = unitView('', spec.y.unit, data.units ?? SI_UNITS);
+      const fx = ux.factor, fy = uy.factor;
+      const xd0 = spec.xDomain?.(data.params);
+      const yd0 = spec.yDomain?.(data.params);
+      const xd: [number, number] = xd0 ? [xd0[0] * fx, xd0[1] * fx] : extent(curves.flatMap((c) => Array.from(c.x, (v) => v * fx)), 0, logX);
+      const yd: [number, number] = yd0 ? [yd0[0] * fy, yd0[1] * fy] : extent([...curves.flatMap((c) => Array.from(c.y, (v) => v * fy)), ...markers.map((m) => m.y * fy)], 0.08, logY);
       const legend = curves.map((c, i) => ({ c, i })).filter(({ c }) => c.label && c.style !== 'faint').map(({ c, i }) => ({ label: c.label!, style: styleOf(c, i) }));
-      f.layout(xd, yd, legend);
+      f.layout(xd, yd, legend, { x: ux.unit, y: uy.unit });
       curvesG.replaceChildren();
       curves.forEach((c, i) => {
         const st = styleOf(c, i);
-        svgEl('path', { d: linePath(c.x, c.y, f.x, f.y), stroke: st.color, 'stroke-dasharray': st.dash, 'stroke-width': st.width, fill: 'none', class: c.style === 'faint' ? 'series-faint' : 'series' }, curvesG);
+        svgEl('path', { d: linePath(c.x, c.y, f.x, f.y, fx, fy), stroke: st.color, 'stroke-dasharray': st.dash, 'stroke-width': st.width, fill: 'none', class: c.style === 'faint' ? 'series-faint' : 'series' }, curvesG);
       });
       guidesG.replaceChildren();
       for (const g of spec.guides?.(data.params, data.derived) ?? []) {
-        const x = f.x(g.x);
+        const x = f.x(g.x * fx);
         if (!Number.isFinite(x)) continue;
         svgEl('line', { class: 'guide-line', x1: x, x2: x, y1: f.y.range()[0], y2: f.y.range()[1] }, guidesG);
         const t = svgEl('text', { class: 'guide-label', x: x + 3, y: f.y.range()[1] + 10 }, guidesG);
@@ -48,7 +53,7 @@ export function curvePlot(container: HTMLElement, spec: CurvePlotSpec): PlotView
       }
       markersG.replaceChildren();
       for (const m of markers) {
-        const x = f.x(m.x), y = f.y(m.y);
+        const x = f.x(m.x * fx), y = f.y(m.y * fy);
         if (!Number.isFinite(x) || !Number.isFinite(y)) continue;
         svgEl('circle', { class: 'marker', cx: x, cy: y, r: 5.5 }, markersG);
         if (m.label) {

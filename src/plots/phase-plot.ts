@@ -5,6 +5,7 @@ import { FAINT, seriesStyle } from './series-style.ts';
 import { svgEl, setAttrs } from '../scene/svg.ts';
 import type { PhasePlotSpec } from './plot-types.ts';
 import type { PlotData, PlotView } from './plot-view.ts';
+import { unitView, SI_UNITS } from '../core/display-units.ts';
 
 export function phasePlot(container: HTMLElement, spec: PhasePlotSpec): PlotView {
   const f = createPlotFrame(container, spec.title, spec.x, spec.y);
@@ -14,6 +15,7 @@ export function phasePlot(container: HTMLElement, spec: PhasePlotSpec): PlotView
   const path = svgEl('path', { class: 'series', stroke: st.color, 'stroke-width': st.width, fill: 'none' }, f.marks);
   const dot = svgEl('circle', { r: 5, class: 'cursor-dot', fill: st.color }, f.overlay);
   let last: PlotData | null = null;
+  let fx = 1, fy = 1;
   return {
     id: spec.id,
     root: f.root,
@@ -22,17 +24,19 @@ export function phasePlot(container: HTMLElement, spec: PhasePlotSpec): PlotView
       const xs = data.sampled.values[spec.x.channel];
       const ys = data.sampled.values[spec.y.channel];
       const extra = spec.extra?.(data.params) ?? [];
-      const ex = extent([...xs]);
-      const ey = extent([...ys]);
-      f.layout(ex, ey, []);
-      path.setAttribute('d', linePath(xs, ys, f.x, f.y));
+      const ux = unitView(spec.x.channel, spec.x.unit, data.units ?? SI_UNITS), uy = unitView(spec.y.channel, spec.y.unit, data.units ?? SI_UNITS);
+      fx = ux.factor; fy = uy.factor;
+      const ex = extent(Array.from(xs, (v) => v * fx));
+      const ey = extent(Array.from(ys, (v) => v * fy));
+      f.layout(ex, ey, [], { x: ux.unit, y: uy.unit });
+      path.setAttribute('d', linePath(xs, ys, f.x, f.y, fx, fy));
       extraG.replaceChildren();
       for (const c of extra) {
-        svgEl('path', { d: linePath(c.x, c.y, f.x, f.y), stroke: FAINT.color, 'stroke-dasharray': FAINT.dash, 'stroke-width': FAINT.width, fill: 'none', class: 'series-faint' }, extraG);
+        svgEl('path', { d: linePath(c.x, c.y, f.x, f.y, fx, fy), stroke: FAINT.color, 'stroke-dasharray': FAINT.dash, 'stroke-width': FAINT.width, fill: 'none', class: 'series-faint' }, extraG);
       }
     },
     cursor(frame) {
-      const cx = f.x(frame[spec.x.channel]), cy = f.y(frame[spec.y.channel]);
+      const cx = f.x(frame[spec.x.channel] * fx), cy = f.y(frame[spec.y.channel] * fy);
       const ok = Number.isFinite(cx) && Number.isFinite(cy);
       dot.style.display = ok ? '' : 'none';
       if (ok) setAttrs(dot, { cx, cy });

@@ -26,7 +26,7 @@ export interface PlotFrame {
   width: number;
   height: number;
   /** Set the domains and redraw axes, title and legend. */
-  layout(xDomain: [number, number], yDomain: [number, number], legend: { label: string; style: SeriesStyle }[]): void;
+  layout(xDomain: [number, number], yDomain: [number, number], legend: { label: string; style: SeriesStyle }[], units?: { x?: string; y?: string }): void;
 }
 
 const M = { left: 62, right: 14, top: 30, bottom: 40 };
@@ -54,7 +54,7 @@ export function createPlotFrame(container: HTMLElement, title: string, xAxis: Ax
     x: xAxis.scale === 'log' ? scaleLog() : scaleLinear(),
     y: yAxis.scale === 'log' ? scaleLog() : scaleLinear(),
     width: 0, height,
-    layout(xDomain, yDomain, legend) {
+    layout(xDomain, yDomain, legend, units = {}) {
       const width = Math.max(240, Math.floor(root.clientWidth || 480));
       frame.width = width;
       setAttrs(svg, { viewBox: `0 0 ${width} ${height}`, width, height });
@@ -68,9 +68,9 @@ export function createPlotFrame(container: HTMLElement, title: string, xAxis: Ax
       select(gx).call(axisBottom(frame.x as ScaleLinear<number, number>).ticks(ticksX, xAxis.scale === 'log' ? '~g' : undefined));
       select(gy).call(axisLeft(frame.y as ScaleLinear<number, number>).ticks(5, yAxis.scale === 'log' ? '~g' : undefined));
       setAttrs(xl, { x: (M.left + width - M.right) / 2, y: height - 6 });
-      xl.textContent = axisText(xAxis);
+      xl.textContent = axisText({ ...xAxis, unit: units.x ?? xAxis.unit });
       setAttrs(yl, { transform: `translate(14 ${(M.top + height - M.bottom) / 2}) rotate(-90)` });
-      yl.textContent = axisText(yAxis);
+      yl.textContent = axisText({ ...yAxis, unit: units.y ?? yAxis.unit });
       legendG.replaceChildren();
       let lx = width - M.right;
       for (let i = legend.length - 1; i >= 0; i--) {

@@ -3,12 +3,14 @@ import type { Params } from '../core/param.ts';
 import type { Derived } from '../core/demo-model.ts';
 import type { Frame, Trajectory } from '../core/trajectory.ts';
 import type { Sampled } from './sampled.ts';
+import type { DisplayUnits } from '../core/display-units.ts';
 
 export interface PlotData {
   params: Params;
   derived: Derived;
   traj: Trajectory;
   sampled: Sampled;
+  units: DisplayUnits;
 }
 
 export interface PlotView {

@@ -5,6 +5,7 @@ import { seriesStyle } from './series-style.ts';
 import { svgEl, setAttrs } from '../scene/svg.ts';
 import type { TimePlotSpec } from './plot-types.ts';
 import type { PlotData, PlotView } from './plot-view.ts';
+import { unitView, SI_UNITS } from '../core/display-units.ts';
 
 export function timePlot(container: HTMLElement, spec: TimePlotSpec): PlotView {
   const f = createPlotFrame(container, spec.title, { label: 'Time', unit: 's' }, spec.y);
@@ -17,6 +18,7 @@ export function timePlot(container: HTMLElement, spec: TimePlotSpec): PlotView {
   const cursorLine = svgEl('line', { class: 'cursor-line' }, f.overlay);
   const dots = spec.series.map((_, i) => svgEl('circle', { r: 4.5, class: 'cursor-dot', fill: seriesStyle(i).color }, f.overlay));
   let last: PlotData | null = null;
+  let fy = 1;
   return {
     id: spec.id,
     root: f.root,
@@ -24,15 +26,17 @@ export function timePlot(container: HTMLElement, spec: TimePlotSpec): PlotView {
       last = data;
       const { sampled } = data;
       const t = sampled.t;
+      const uv = unitView(spec.series[0]?.channel ?? '', spec.y.unit, data.units ?? SI_UNITS);
+      fy = uv.factor;
       const ref = spec.refLines?.(data.params) ?? [];
-      const all: number[] = ref.map((r) => r.y);
-      for (const s of spec.series) for (const v of sampled.values[s.channel]) all.push(v);
-      f.layout([data.traj.t0, Math.max(data.traj.tEnd, data.traj.t0 + 1e-9)], extent(all), spec.series.map((s, i) => ({ label: s.label, style: seriesStyle(i) })));
-      spec.series.forEach((s, i) => paths[i].setAttribute('d', linePath(t, sampled.values[s.channel], f.x, f.y)));
+      const all: number[] = ref.map((r) => r.y * fy);
+      for (const s of spec.series) for (const v of sampled.values[s.channel]) all.push(v * fy);
+      f.layout([data.traj.t0, Math.max(data.traj.tEnd, data.traj.t0 + 1e-9)], extent(all), spec.series.map((s, i) => ({ label: s.label, style: seriesStyle(i) })), { y: uv.unit });
+      spec.series.forEach((s, i) => paths[i].setAttribute('d', linePath(t, sampled.values[s.channel], f.x, f.y, 1, fy)));
       refs.replaceChildren();
       for (const r of ref) {
-        svgEl('line', { class: 'ref-line', x1: f.x.range()[0], x2: f.x.range()[1], y1: f.y(r.y), y2: f.y(r.y) }, refs);
-        const lt = svgEl('text', { class: 'ref-label', x: f.x.range()[1] - 4, y: f.y(r.y) - 4, 'text-anchor': 'end' }, refs);
+        svgEl('line', { class: 'ref-line', x1: f.x.range()[0], x2: f.x.range()[1], y1: f.y(r.y * fy), y2: f.y(r.y * fy) }, refs);
+        const lt = svgEl('text', { class: 'ref-label', x: f.x.range()[1] - 4, y: f.y(r.y * fy) - 4, 'text-anchor': 'end' }, refs);
         lt.textContent = r.label;
       }
     },
@@ -42,7 +46,7 @@ export function timePlot(container: HTMLElement, spec: TimePlotSpec): PlotView {
       setAttrs(cursorLine, { x1: x, x2: x, y1: y0, y2: y1 });
       spec.series.forEach((s, i) => {
         const v = frame[s.channel];
-        const yv = f.y(v);
+        const yv = f.y(v * fy);
         dots[i].style.display = Number.isFinite(yv) ? '' : 'none';
         setAttrs(dots[i], { cx: x, cy: Number.isFinite(yv) ? yv : 0 });
       });

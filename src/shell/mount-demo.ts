@@ -1,23 +1,32 @@
 /**
- * The one place that wires a demo: params → trajectory → frame → views, URL state and the clock.
- * A parameter change re-solves and redraws synchronously; a time change only looks the trajectory up.
+ * The one place that wires a demo: params → trajectory → frame → views, URL state, the clock, the toolbar and
+ * the embed API. A parameter change re-solves and redraws synchronously; a time change only looks up.
  */
 import type { Derived } from '../core/demo-model.ts';
 import { defaults, type Params } from '../core/param.ts';
 import { parseQuery, type PageState } from '../core/query.ts';
 import type { Frame, Trajectory } from '../core/trajectory.ts';
+import { unitsFromOptions, type DisplayUnits } from '../core/display-units.ts';
 import { sampleTrajectory, type Sampled } from '../plots/sampled.ts';
 import { createStage } from '../scene/stage.ts';
-import { controlsPanel } from '../ui/controls-panel.ts';
+import { controlsPanel, type ControlsPanel } from '../ui/controls-panel.ts';
 import { notices as noticesArea } from '../ui/notices.ts';
-import { readouts as readoutsView } from '../ui/readouts.ts';
+import { readouts as readoutsView, type Readouts } from '../ui/readouts.ts';
 import { transport as transportBar } from '../ui/transport.ts';
 import { createClock } from './clock.ts';
 import type { DemoView } from './demo-view.ts';
 import { buildPlots } from './build-plots.ts';
+import { buildPanels } from './build-panels.ts';
 import { urlWriter } from './url-sync.ts';
 import { installKeys } from './keys.ts';
-import { buildPanels } from './build-panels.ts';
+import { toolbar } from './toolbar.ts';
+import { displayDialog } from './display-dialog.ts';
+import { applyTheme, themeOf, type Theme } from './theme.ts';
+import { teachingPanel } from './teaching-panel.ts';
+import { describeState, liveDescription } from './scene-description.ts';
+import { attachDataTable } from './data-table.ts';
+import { installEmbedApi, postHeight } from './embed-api.ts';
+import type { ShellContext } from './context.ts';
 
 export interface DemoHandle {
   state(): { params: Params; t: number; playing: boolean; derived: Derived; frame: Frame; truncated: false | string };
@@ -36,8 +45,12 @@ export function mountDemo(view: DemoView): DemoHandle {
   const { model } = view;
   const parsed = parseQuery(model, location.search);
   const page: PageState = parsed.state;
-  if (page.embed) document.documentElement.classList.add('embed');
-  if (page.hideControls) document.documentElement.classList.add('no-controls');
+  const root = document.documentElement;
+  root.classList.toggle('embed', page.embed);
+  root.classList.toggle('no-controls', page.hideControls);
+  let theme: Theme = themeOf(page.options.theme);
+  let units: DisplayUnits = unitsFromOptions(page.options);
+  applyTheme(theme);
   const notices = noticesArea(need('notices'));
   notices.set('url', parsed.notices);
 
@@ -47,27 +60,36 @@ export function mountDemo(view: DemoView): DemoHandle {
   let frame!: Frame;
   let t = page.t ?? 0;
 
-  const panel = controlsPanel(model.params, model.presets ?? [], (key, value) => setParams({ ...page.params, [key]: value }),
-    (preset) => setParams({ ...page.params, ...preset.params }), () => setParams(defaults(model.params)));
-  need('controls').append(panel.el);
-  panel.lock(page.lock);
+  const controlsBox = need('controls');
+  let panel!: ControlsPanel;
+  const buildControls = (): void => {
+    panel = controlsPanel(model.params, model.presets ?? [], (key, value) => setParams({ ...page.params, [key]: value }),
+      (preset) => setParams({ ...page.params, ...preset.params }), () => setParams(defaults(model.params)), units);
+    controlsBox.replaceChildren(panel.el);
+    panel.lock(page.lock);
+  };
+  buildControls();
   const stage = createStage(need('scene'), view.scene.width, view.scene.height, view.scene.label);
   const sceneUpdate = view.scene.build(stage);
   const plots = buildPlots(need('plots'), view.plots);
-  const ro = readoutsView(model.derived);
-  need('readouts').append(ro.el);
+  const tables = plots.map(attachDataTable);
+  const readoutsBox = need('readouts');
+  let ro!: Readouts;
+  const buildReadouts = (): void => { ro = readoutsView(model.derived, units); readoutsBox.replaceChildren(ro.el); };
+  buildReadouts();
   const writeUrl = urlWriter(model);
-  const panels = buildPanels(view.panels ?? [], need('plots'), need('readouts'), {
+  const panels = buildPanels(view.panels ?? [], need('plots'), readoutsBox, {
     setParams: (p) => setParams({ ...page.params, ...p }),
     params: () => ({ ...page.params }),
   });
+  const describe = liveDescription(need('scene-description'));
 
   const clock = createClock({
     now: () => t,
     end: () => traj.tReached,
     rate: () => view.playbackRate?.(page.params, derived) ?? 1,
     advance: (nt) => showTime(nt),
-    stopped: () => bar.show(t, traj.tEnd, clock.playing()),
+    stopped: () => { bar.show(t, traj.tEnd, clock.playing()); writeState(); },
   });
   const bar = transportBar({
     togglePlay: () => { if (clock.playing()) clock.pause(); else clock.play(); bar.show(t, traj.tEnd, clock.playing()); writeState(); },
@@ -83,17 +105,26 @@ export function mountDemo(view: DemoView): DemoHandle {
     writeUrl({ ...page, t: clock.playing() ? null : t });
   }
 
+  function redrawPlots(): void {
+    for (const p of plots) p.update({ params: page.params, derived, traj, sampled, units });
+    for (const p of plots) p.cursor(frame);
+    for (const tb of tables) tb.refresh();
+  }
+
   function recompute(): void {
     derived = model.derive(page.params);
     traj = model.solve(page.params);
     sampled = sampleTrajectory(traj);
     notices.set('solve', traj.truncated ? [traj.truncated] : []);
-    for (const p of plots) p.update({ params: page.params, derived, traj, sampled });
     ro.update(derived);
     for (const p of panels) p.update(page.params, derived, traj);
     panel.show(page.params);
     bar.setRange(traj.tEnd);
-    showTime(Math.min(t, traj.tReached), true);
+    t = Math.min(t, traj.tReached);
+    frame = traj.at(t);
+    redrawPlots();
+    showTime(t, true);
+    describe(describeState(model, page.params, derived));
   }
 
   function showTime(nt: number, force = false): void {
@@ -123,16 +154,45 @@ export function mountDemo(view: DemoView): DemoHandle {
     return msgs;
   }
 
+  const statusEl = need('status');
+  const ctx: ShellContext = {
+    model, stage, plots,
+    page: () => page, params: () => ({ ...page.params }), t: () => t, frame: () => frame, derived: () => derived,
+    traj: () => traj, playing: () => clock.playing(),
+    setParams: (p) => setParams({ ...page.params, ...p }),
+    setTime: (nt) => { clock.pause(); showTime(nt); },
+    play: (on) => { if (on) clock.play(); else clock.pause(); bar.show(t, traj.tEnd, clock.playing()); },
+    status: (msg) => { statusEl.textContent = msg; },
+    refresh: () => { buildControls(); buildReadouts(); recompute(); },
+  };
+  const display = displayDialog(() => ({ theme, units }), (s) => {
+    theme = s.theme;
+    units = s.units;
+    applyTheme(theme);
+    const o = { ...page.options };
+    for (const [k, v, dflt] of [['theme', theme, 'auto'], ['angle', units.angle, 'rad'], ['freq', units.freq, 'rad/s'], ['damping', units.damping, 'ratio']] as const) {
+      if (v === dflt) delete o[k]; else o[k] = v === 'rad/s' ? 'rads' : v;
+    }
+    page.options = o;
+    ctx.refresh();
+    writeState();
+  });
+  toolbar(need('toolbar'), ctx, () => display.open());
+  teachingPanel(need('teaching'), model, (p) => setParams({ ...page.params, ...p }), model.text?.instructor ?? null);
+
   recompute();
   installKeys(() => bar.el.querySelector<HTMLButtonElement>('[data-action="play"]')!.click());
-  new ResizeObserver(() => { for (const p of plots) p.update({ params: page.params, derived, traj, sampled }); for (const p of plots) p.cursor(frame); }).observe(need('plots'));
+  new ResizeObserver(() => redrawPlots()).observe(need('plots'));
+  matchMedia('(prefers-color-scheme: dark)').addEventListener('change', () => redrawPlots());
+  const api = installEmbedApi(ctx);
+  postHeight(api.parentOrigin);
   const reduced = matchMedia('(prefers-reduced-motion: reduce)').matches;
   if (page.t === null && !reduced && page.options.play !== '0') { clock.play(); bar.show(t, traj.tEnd, true); }
 
   return {
     state: () => ({ params: { ...page.params }, t, playing: clock.playing(), derived, frame, truncated: traj.truncated }),
-    setParams: (p) => setParams({ ...page.params, ...p }),
-    setTime: (nt) => { clock.pause(); showTime(nt); },
-    play: (on) => { if (on) clock.play(); else clock.pause(); bar.show(t, traj.tEnd, clock.playing()); },
+    setParams: ctx.setParams,
+    setTime: ctx.setTime,
+    play: ctx.play,
   };
 }

@@ -4,6 +4,7 @@ import type { Preset } from '../core/demo-model.ts';
 import { h, uid } from './dom.ts';
 import { numberControl, type Control } from './number-control.ts';
 import { wordControl } from './word-control.ts';
+import { SI_UNITS, type DisplayUnits } from '../core/display-units.ts';
 
 export interface ControlsPanel {
   el: HTMLElement;
@@ -17,9 +18,10 @@ export function controlsPanel(
   onParam: (key: string, value: number | string) => void,
   onPreset: (p: Preset) => void,
   onReset: () => void,
+  du: DisplayUnits = SI_UNITS,
 ): ControlsPanel {
   const controls: Control[] = descs.map((d) => (d.kind === 'number'
-    ? numberControl(d, (v) => onParam(d.key, v))
+    ? numberControl(d, (v) => onParam(d.key, v), du)
     : wordControl(d, (v) => onParam(d.key, v))));
   const children: HTMLElement[] = [];
   if (presets.length) {

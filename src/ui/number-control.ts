@@ -2,11 +2,12 @@
  * A labelled slider with units plus typed entry. The slider covers the teaching range; typed values anywhere
  * in the valid range are taken (even beyond the slider); others get a visible message and are not taken.
  */
-import { checkValue, describeRange, type NumberParam } from '../core/param.ts';
+import { checkValue, describeRange, parseNumber, type NumberParam } from '../core/param.ts';
 import { formatInput, formatValue } from '../core/format.ts';
 import { h, uid } from './dom.ts';
 import { sliderScale } from './slider-scale.ts';
 import { symbolEl, symbolText } from './symbol.ts';
+import { SI_UNITS, unitView, type DisplayUnits } from '../core/display-units.ts';
 
 export interface Control {
   key: string;
@@ -15,47 +16,50 @@ export interface Control {
   setLocked(locked: boolean): void;
 }
 
-export function numberControl(d: NumberParam, onChange: (v: number) => void): Control {
+export function numberControl(d: NumberParam, onChange: (v: number) => void, du: DisplayUnits = SI_UNITS): Control {
   const id = uid(`p-${d.key}`);
   const sc = sliderScale(d);
-  const unit = d.unit ? ` ${d.unit}` : '';
+  const uv = unitView(d.key, d.unit, du);
+  const unit = uv.unit ? ` ${uv.unit}` : '';
+  const shown = (v: number): string => formatInput(v * uv.factor);
   const range = h('input', {
     type: 'range', id, min: sc.min, max: sc.max, step: sc.step, class: 'slider',
     'data-key': d.key, 'aria-describedby': `${id}-msg`,
   });
   const text = h('input', {
     type: 'text', inputmode: 'decimal', class: 'num', 'data-key': d.key, spellcheck: 'false', autocomplete: 'off',
-    'aria-label': `${d.label} (${symbolText(d.symbol)}) value${d.unit ? ` in ${d.unit}` : ''}`, size: 8,
+    'aria-label': `${d.label} (${symbolText(d.symbol)}) value${uv.unit ? ` in ${uv.unit}` : ''}`, size: 8,
   });
   const msg = h('p', { class: 'control-msg', id: `${id}-msg`, 'aria-live': 'polite' });
   const el = h('div', { class: 'control control-number', 'data-param': d.key },
     h('label', { for: id, class: 'control-label' },
       h('span', { class: 'label-text' }, d.label), ' ',
       symbolEl(d.symbol),
-      d.unit ? h('span', { class: 'unit' }, ` [${d.unit}]`) : null),
+      uv.unit ? h('span', { class: 'unit' }, ` [${uv.unit}]`) : null),
     h('div', { class: 'control-row' }, range, text),
     msg);
   if (d.help) el.title = d.help;
   let current = d.default;
   const show = (v: number): void => {
     range.value = String(sc.toPos(v));
-    range.setAttribute('aria-valuetext', `${formatValue(v)}${unit}`);
-    if (document.activeElement !== text) text.value = formatInput(v);
+    range.setAttribute('aria-valuetext', `${formatValue(v * uv.factor)}${unit}`);
+    if (document.activeElement !== text) text.value = shown(v);
     const outside = v < d.slider[0] || v > d.slider[1];
     el.classList.toggle('beyond-slider', outside);
   };
   range.addEventListener('input', () => {
     const v = sc.fromPos(Number(range.value));
     msg.textContent = '';
-    text.value = formatInput(v);
+    text.value = shown(v);
     current = v;
     show(v);
     onChange(v);
   });
   const commit = (): void => {
-    const c = checkValue(d, text.value);
+    const typed = parseNumber(text.value);
+    const c = checkValue(d, typed === null ? text.value : typed / uv.factor);
     if (!c.ok) {
-      msg.textContent = `${symbolText(d.symbol) || d.key} must be ${describeRange(d)}; kept ${formatValue(current)}${unit}.`;
+      msg.textContent = `${symbolText(d.symbol) || d.key} must be ${describeRange(d)}; kept ${formatValue(current * uv.factor)}${unit}.`;
       el.classList.add('invalid');
       text.setAttribute('aria-invalid', 'true');
       return;
@@ -70,9 +74,9 @@ export function numberControl(d: NumberParam, onChange: (v: number) => void): Co
   text.addEventListener('change', commit);
   text.addEventListener('keydown', (e) => {
     if (e.key === 'Enter') { e.preventDefault(); commit(); }
-    if (e.key === 'Escape') { text.value = formatInput(current); msg.textContent = ''; el.classList.remove('invalid'); }
+    if (e.key === 'Escape') { text.value = shown(current); msg.textContent = ''; el.classList.remove('invalid'); }
   });
-  text.addEventListener('blur', () => { if (!el.classList.contains('invalid')) text.value = formatInput(current); });
+  text.addEventListener('blur', () => { if (!el.classList.contains('invalid')) text.value = shown(current); });
   show(current);
   return {
     key: d.key,
@@ -82,7 +86,7 @@ export function numberControl(d: NumberParam, onChange: (v: number) => void): Co
       current = v;
       msg.textContent = '';
       el.classList.remove('invalid');
-      text.value = formatInput(v);
+      text.value = shown(v);
       show(v);
     },
     setLocked(locked) {

@@ -3,13 +3,14 @@ import type { Derived, DerivedDesc, DerivedValue } from '../core/demo-model.ts';
 import { formatValue } from '../core/format.ts';
 import { h } from './dom.ts';
 import { symbolEl } from './symbol.ts';
+import { SI_UNITS, unitView, type DisplayUnits } from '../core/display-units.ts';
 
 export interface Readouts {
   el: HTMLElement;
   update(d: Derived): void;
 }
 
-export function readouts(descs: readonly DerivedDesc[]): Readouts {
+export function readouts(descs: readonly DerivedDesc[], du: DisplayUnits = SI_UNITS): Readouts {
   const shown = descs.filter((d) => d.show !== 'data');
   const cells = new Map<string, HTMLElement>();
   const dl = h('dl', { class: 'readouts' });
@@ -25,18 +26,21 @@ export function readouts(descs: readonly DerivedDesc[]): Readouts {
   return {
     el,
     update(der) {
-      for (const d of shown) cells.get(d.key)!.textContent = show(der.values[d.key], d.unit);
+      for (const d of shown) {
+        const uv = unitView(d.key, d.unit, du);
+        cells.get(d.key)!.textContent = show(der.values[d.key], uv.unit, uv.factor);
+      }
       notes.replaceChildren(...der.notes.map((n) => h('li', {}, n)));
     },
   };
 }
 
-function show(v: DerivedValue | undefined, unit: string): string {
+function show(v: DerivedValue | undefined, unit: string, factor: number): string {
   const u = unit ? ` ${unit}` : '';
   if (v === null || v === undefined) return '—';
-  if (typeof v === 'number') return Number.isFinite(v) ? `${formatValue(v)}${u}` : '—';
+  if (typeof v === 'number') return Number.isFinite(v) ? `${formatValue(v * factor)}${u}` : '—';
   if (typeof v === 'string') return v;
   if (typeof v === 'boolean') return v ? 'yes' : 'no';
-  if (Array.isArray(v) && v.every((x) => typeof x === 'number')) return `${(v as number[]).map((x) => formatValue(x)).join(', ')}${u}`;
+  if (Array.isArray(v) && v.every((x) => typeof x === 'number')) return `${(v as number[]).map((x) => formatValue(x * factor)).join(', ')}${u}`;
   return '';
 }

@@ -1,0 +1,27 @@
+/** What the toolbar, the embed API and the dialogs may read from a mounted demo. */
+import type { DemoModel, Derived } from '../core/demo-model.ts';
+import type { Params } from '../core/param.ts';
+import type { PageState } from '../core/query.ts';
+import type { Frame, Trajectory } from '../core/trajectory.ts';
+import type { PlotView } from '../plots/plot-view.ts';
+import type { Stage } from '../scene/stage.ts';
+
+export interface ShellContext {
+  model: DemoModel;
+  page(): PageState;
+  params(): Params;
+  t(): number;
+  frame(): Frame;
+  derived(): Derived;
+  traj(): Trajectory;
+  playing(): boolean;
+  plots: readonly PlotView[];
+  stage: Stage;
+  setParams(p: Params): string[];
+  setTime(t: number): void;
+  play(on: boolean): void;
+  /** A short-lived status message (announced politely). */
+  status(msg: string): void;
+  /** Re-render after a display-setting change (units, theme). */
+  refresh(): void;
+}

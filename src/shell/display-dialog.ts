@@ -1,0 +1,38 @@
+/** The "Display" dialog: theme and display units. Neither changes a parameter key or value. */
+import { h, uid } from '../ui/dom.ts';
+import { dialog } from '../ui/dialog.ts';
+import { THEMES, THEME_LABELS, type Theme } from './theme.ts';
+import type { DisplayUnits } from '../core/display-units.ts';
+
+export interface DisplaySettings {
+  theme: Theme;
+  units: DisplayUnits;
+}
+
+function choice<T extends string>(legend: string, name: string, options: readonly [T, string][], value: T, onChange: (v: T) => void): HTMLFieldSetElement {
+  const fs = h('fieldset', { class: 'choice' }, h('legend', {}, legend));
+  const group = uid(name);
+  for (const [v, label] of options) {
+    const id = uid(`${name}-${v}`);
+    const r = h('input', { type: 'radio', name: group, id, value: v, 'data-setting': name });
+    r.checked = v === value;
+    r.addEventListener('change', () => { if (r.checked) onChange(v); });
+    fs.append(h('label', { for: id, class: 'choice-item' }, r, ` ${label}`));
+  }
+  return fs;
+}
+
+export function displayDialog(get: () => DisplaySettings, set: (s: DisplaySettings) => void): { open(): void } {
+  const dlg = dialog('Display', 'dialog-display');
+  const render = (): void => {
+    const s = get();
+    dlg.body.replaceChildren(
+      choice('Theme', 'theme', THEMES.map((t) => [t, THEME_LABELS[t]] as [Theme, string]), s.theme, (theme) => set({ ...get(), theme })),
+      choice('Angles', 'angle', [['rad', 'radians'], ['deg', 'degrees']], s.units.angle, (angle) => set({ ...get(), units: { ...get().units, angle } })),
+      choice('Frequencies', 'freq', [['rad/s', 'rad/s'], ['Hz', 'Hz']], s.units.freq, (freq) => set({ ...get(), units: { ...get().units, freq } })),
+      choice('Damping', 'damping', [['ratio', 'ratio ζ'], ['percent', '% of critical']], s.units.damping, (damping) => set({ ...get(), units: { ...get().units, damping } })),
+      h('p', { class: 'dialog-note' }, 'These change only how values are shown; links, the command line and exported files always use SI units (radians, rad/s, ζ as a fraction).'),
+    );
+  };
+  return { open() { render(); dlg.open(); } };
+}

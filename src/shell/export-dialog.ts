@@ -1,0 +1,58 @@
+/** The "Export" dialog: CSV of the time series, SVG and PNG of the scene and of each plot, all offline. */
+import { h } from '../ui/dom.ts';
+import { dialog } from '../ui/dialog.ts';
+import { exportCsv } from '../core/export-csv.ts';
+import { sampleGrid } from '../core/trajectory.ts';
+import { download } from './download.ts';
+import { standaloneSvg, svgToPng } from './svg-export.ts';
+import type { ShellContext } from './context.ts';
+
+function csvStep(tEnd: number): number {
+  return tEnd <= 50 ? 0.01 : Number((tEnd / 5000).toPrecision(2));
+}
+
+export function exportDialog(ctx: ShellContext): { open(): void } {
+  const dlg = dialog('Export', 'dialog-export');
+  const msg = h('p', { class: 'dialog-msg', role: 'status' });
+  const base = (): string => `vibration-lab-${ctx.model.id}`;
+  const targets = (): { name: string; label: string; svg: SVGSVGElement }[] => [
+    { name: 'scene', label: 'Drawing', svg: ctx.stage.svg },
+    ...ctx.plots.map((p) => ({ name: p.id, label: p.root.querySelector('.plot-title')?.textContent ?? p.id, svg: p.root.querySelector('svg')! })),
+  ];
+  const list = h('ul', { class: 'export-list' });
+  const build = (): void => {
+    list.replaceChildren();
+    if (ctx.model.kind === 'time' || ctx.traj().channels.length) {
+      const b = h('button', { type: 'button', class: 'btn', 'data-export': 'csv' }, 'Time series (CSV)');
+      b.addEventListener('click', () => {
+        const tr = ctx.traj();
+        const dt = csvStep(tr.tEnd);
+        const s = sampleGrid(tr, dt);
+        download(new Blob([exportCsv(ctx.model, ctx.params(), s.t, s.series)], { type: 'text/csv' }), `${base()}.csv`);
+        msg.textContent = `Saved ${s.t.length} rows every ${dt} s.`;
+      });
+      list.append(h('li', {}, b));
+    }
+    for (const tg of targets()) {
+      const svgB = h('button', { type: 'button', class: 'btn', 'data-export': `svg-${tg.name}` }, 'SVG');
+      const pngB = h('button', { type: 'button', class: 'btn', 'data-export': `png-${tg.name}` }, 'PNG');
+      svgB.addEventListener('click', () => {
+        download(new Blob([standaloneSvg(tg.svg)], { type: 'image/svg+xml' }), `${base()}-${tg.name}.svg`);
+        msg.textContent = `Saved ${tg.label} as SVG.`;
+      });
+      pngB.addEventListener('click', async () => {
+        const box = tg.svg.viewBox.baseVal;
+        try {
+          const png = await svgToPng(standaloneSvg(tg.svg), box.width || tg.svg.clientWidth, box.height || tg.svg.clientHeight);
+          download(png, `${base()}-${tg.name}.png`);
+          msg.textContent = `Saved ${tg.label} as PNG.`;
+        } catch (e) {
+          msg.textContent = `PNG failed: ${e instanceof Error ? e.message : String(e)}`;
+        }
+      });
+      list.append(h('li', {}, h('span', { class: 'export-label' }, tg.label), svgB, pngB));
+    }
+  };
+  dlg.body.append(h('p', {}, 'Files are made in your browser; nothing is uploaded.'), list, msg);
+  return { open() { build(); msg.textContent = ''; dlg.open(); } };
+}

@@ -1,0 +1,26 @@
+/** "Try this" prompts (predict, then check) with buttons that set their parameters, and the instructor note. */
+import type { DemoModel } from '../core/demo-model.ts';
+import type { Params } from '../core/param.ts';
+import { h } from '../ui/dom.ts';
+
+export function teachingPanel(container: HTMLElement, model: DemoModel, setParams: (p: Params) => void, instructorHtml: string | null): void {
+  const tries = model.text?.tryThis ?? [];
+  if (tries.length) {
+    const list = h('ol', { class: 'try-list' });
+    tries.forEach((tt, i) => {
+      const b = h('button', { type: 'button', class: 'btn btn-try', 'data-try': String(i) }, 'Set it up');
+      b.addEventListener('click', () => setParams({ ...tt.params }));
+      list.append(h('li', {}, h('p', {}, tt.text), b));
+    });
+    container.append(h('section', { class: 'try-this', 'aria-labelledby': 'try-h' }, h('h2', { id: 'try-h' }, 'Try this'), list));
+  }
+  if (instructorHtml) {
+    // The instructor note is our own build-time HTML (a <template> in the page), cloned, never parsed from input.
+    const tpl = document.getElementById('instructor-note') as HTMLTemplateElement | null;
+    if (tpl) {
+      const d = h('details', { class: 'instructor' }, h('summary', {}, 'For instructors'));
+      d.append(tpl.content.cloneNode(true));
+      container.append(d);
+    }
+  }
+}

@@ -1,0 +1,42 @@
+/** The demo's toolbar: copy link, embed, export, display settings, fullscreen (or a new tab when not allowed). */
+import { h } from '../ui/dom.ts';
+import { copyText, pageUrl } from './share-link.ts';
+import { embedDialog } from './embed-dialog.ts';
+import { exportDialog } from './export-dialog.ts';
+import type { ShellContext } from './context.ts';
+
+export function toolbar(container: HTMLElement, ctx: ShellContext, openDisplay: () => void): void {
+  const btn = (label: string, action: string, onClick: () => void): HTMLButtonElement => {
+    const b = h('button', { type: 'button', class: 'btn', 'data-action': action }, label);
+    b.addEventListener('click', onClick);
+    return b;
+  };
+  const hidden = h('input', { type: 'text', class: 'visually-hidden', 'aria-hidden': 'true', tabindex: -1, readonly: true });
+  const embed = embedDialog(ctx);
+  const exp = exportDialog(ctx);
+  const copy = btn('Copy link', 'copy-link', async () => {
+    const url = pageUrl(ctx.model, { ...ctx.page(), t: ctx.playing() ? null : ctx.t(), embed: false });
+    const ok = await copyText(url, hidden);
+    ctx.status(ok ? 'Link copied: it opens this demo with these parameters.' : `Copy this link: ${url}`);
+  });
+  const full = btn('Fullscreen', 'fullscreen', () => {
+    if (document.fullscreenElement) { void document.exitFullscreen(); return; }
+    const target = document.getElementById('main') ?? document.documentElement;
+    if (document.fullscreenEnabled && target.requestFullscreen) {
+      target.requestFullscreen().catch(() => openTab());
+    } else openTab();
+  });
+  const openTab = (): void => {
+    const url = pageUrl(ctx.model, { ...ctx.page(), embed: false, t: null });
+    const a = h('a', { href: url, target: '_blank', rel: 'noopener', class: 'btn', 'data-action': 'open-tab' }, 'Open in a new tab');
+    ctx.status('Fullscreen is not allowed here.');
+    full.replaceWith(a);
+    a.focus();
+  };
+  container.append(copy, btn('Embed', 'embed', () => embed.open()), btn('Export', 'export', () => exp.open()), btn('Display', 'display', openDisplay), full, hidden);
+  // Inside an iframe without allow="fullscreen", offer a new tab from the start.
+  if (!document.fullscreenEnabled) {
+    const url = pageUrl(ctx.model, { ...ctx.page(), embed: false, t: null });
+    full.replaceWith(h('a', { href: url, target: '_blank', rel: 'noopener', class: 'btn', 'data-action': 'open-tab' }, 'Open in a new tab'));
+  }
+}
