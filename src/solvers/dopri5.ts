@@ -1,11 +1,20 @@
 /**
  * Dormand–Prince 5(4) with FSAL, Hairer's error norm, PI step-size control, automatic initial step,
  * breakpoints and the 4th-order continuous extension (dense output), after Hairer, Nørsett & Wanner,
- * "Solving Ordinary Differential Equations I", §II.4–II.6 and the DOPRI5 code.
+ * "Solving Ordinary Differential Equations I", §II.4–II.6 and the DOPRI5 code (dopri5.f, CONTD5, HINIT).
  *
  * Every accepted step stores five coefficient vectors, so the solution can be read at any t afterwards
  * (solve, then scrub). Steps are capped deterministically: a solve that needs more returns what it has with
  * a reason, the same on every machine.
+ *
+ * Where this differs from dopri5.f, on purpose:
+ * - each breakpoint segment is a restart, as if DOPRI5 were called again: f is re-evaluated with the new
+ *   segment index (the FSAL stage belongs to the old segment's formula), the PI memory is reset, and the step
+ *   proposed before the last step was shortened to land on the breakpoint is kept;
+ * - `rejected` counts every rejected step (dopri5.f skips those before the first accepted step), so that
+ *   steps + rejected = attempts and evaluations = 6·attempts + 1 per segment start (+ 1 for HINIT);
+ * - a non-finite stage is a rejection with h ← h/10; if h falls to 1e-13 of the interval the solve ends with
+ *   'non-finite state'. The step-underflow test has a 10× margin (stage times stay ≥ 2 ulp apart).
  */
 import type { OdeOptions, OdeSolution, Rhs, SolveStats } from './ode-types.ts';
 
@@ -70,17 +79,26 @@ function weightedRms(n: number, v: Float64Array, sk: Float64Array): number {
   return Math.sqrt(s / n);
 }
 
-/** Solve y' = f(t, y) from t0 to tEnd (tEnd > t0). */
+/** Solve y' = f(t, y) from t0 to tEnd (tEnd ≥ t0). */
 export function dopri5(f: Rhs, t0: number, y0: ArrayLike<number>, tEnd: number, opts: OdeOptions = {}): OdeSolution {
+  if (!(tEnd >= t0) || !Number.isFinite(t0) || !Number.isFinite(tEnd)) {
+    throw new RangeError(`dopri5 integrates forward over a finite interval: got t0 = ${t0}, tEnd = ${tEnd}`);
+  }
   const n = y0.length;
+  const span = tEnd - t0;
   const rtol = opts.rtol ?? DEFAULT_RTOL;
   const atolIn = opts.atol ?? DEFAULT_ATOL;
   const atol = new Float64Array(n);
   for (let i = 0; i < n; i++) atol[i] = typeof atolIn === 'number' ? atolIn : atolIn[i];
   const maxSteps = opts.maxSteps ?? DEFAULT_MAX_STEPS;
-  const hMax = Math.abs(opts.hMax ?? tEnd - t0);
-  const bps = (opts.breakpoints ?? []).filter((b) => b > t0 && b < tEnd);
-  const segEnds = [...bps, tEnd];
+  const hMax = opts.hMax !== undefined && opts.hMax > 0 ? Math.min(opts.hMax, span) : span;
+  const fixed = opts.fixedStep;
+  if (fixed !== undefined && !(fixed > 0)) throw new RangeError(`fixedStep must be > 0, got ${fixed}`);
+  // The segment index counts the breakpoints ≤ t (as integrate.ts's segmentOf does): breakpoints ≤ t0 only
+  // shift it, repeated ones give empty segments that are skipped.
+  const sorted = (opts.breakpoints ?? []).filter((b) => Number.isFinite(b)).sort((a, b) => a - b);
+  const segBase = sorted.filter((b) => b <= t0).length;
+  const segEnds = [...sorted.filter((b) => b > t0 && b < tEnd), tEnd];
 
   const store = new DenseStore(n);
   const stats: SolveStats = { steps: 0, rejected: 0, evaluations: 0 };
@@ -90,8 +108,7 @@ export function dopri5(f: Rhs, t0: number, y0: ArrayLike<number>, tEnd: number, 
   const k5 = new Float64Array(n), k6 = new Float64Array(n), k7 = new Float64Array(n);
   let t = t0;
   let truncated: false | string = false;
-  let h = opts.h0 ?? 0;
-  let facold = 1e-4;
+  let h = Math.min(Math.abs(opts.h0 ?? 0), hMax);
   let attempts = 0;
 
   const rhs = (tt: number, yy: Float64Array, out: Float64Array, seg: number): void => {
@@ -103,24 +120,32 @@ export function dopri5(f: Rhs, t0: number, y0: ArrayLike<number>, tEnd: number, 
     return true;
   };
 
-  if (!finite(y)) truncated = `non-finite initial state at t = ${t0}`;
+  if (!finite(y)) truncated = `non-finite initial state at t = ${fmt(t0)}`;
 
-  outer: for (let seg = 0; seg < segEnds.length && !truncated; seg++) {
-    const tSegEnd = segEnds[seg];
+  outer: for (let s = 0; s < segEnds.length && !truncated && span > 0; s++) {
+    const seg = segBase + s;
+    const tSegEnd = segEnds[s];
+    if (tSegEnd <= t) continue;
     rhs(t, y, k1, seg);
     if (!finite(k1)) { truncated = `non-finite derivative at t = ${fmt(t)}`; break; }
-    if (h <= 0) h = initialStep(rhs, t, y, k1, tSegEnd - t, hMax, rtol, atol, seg, n);
+    if (!(h > 0)) h = initialStep(rhs, t, y, k1, tSegEnd - t, hMax, rtol, atol, seg, n);
+    let facold = 1e-4;
     let reject = false;
+    let nonFinite = false;
     let last = false;
     while (!last) {
       if (attempts >= maxSteps) {
         truncated = `step cap of ${maxSteps} steps reached at t = ${fmt(t)}`;
         break outer;
       }
-      if (0.1 * Math.abs(h) <= Math.abs(t) * UROUND * 10 || h < 1e-300) {
-        truncated = `step size underflow at t = ${fmt(t)} (the solution blows up)`;
+      if (fixed !== undefined) h = fixed;
+      if (0.1 * h <= Math.abs(t) * UROUND * 10 || h < 1e-300) {
+        truncated = nonFinite
+          ? `non-finite state at t = ${fmt(t)}`
+          : `step size underflow at t = ${fmt(t)} (the solution may blow up there)`;
         break outer;
       }
+      const hProposal = h;
       if (t + 1.01 * h - tSegEnd > 0) { h = tSegEnd - t; last = true; }
       attempts++;
       for (let i = 0; i < n; i++) ys[i] = y[i] + h * A21 * k1[i];
@@ -132,6 +157,7 @@ export function dopri5(f: Rhs, t0: number, y0: ArrayLike<number>, tEnd: number, 
       for (let i = 0; i < n; i++) ys[i] = y[i] + h * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i] + A54 * k4[i]);
       rhs(t + C5 * h, ys, k5, seg);
       for (let i = 0; i < n; i++) ys[i] = y[i] + h * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i] + A65 * k5[i]);
+      // The last step of a segment ends exactly on it, so its last stages see that segment's formula there.
       const tNew = last ? tSegEnd : t + h;
       rhs(tNew, ys, k6, seg);
       for (let i = 0; i < n; i++) y1[i] = y[i] + h * (A71 * k1[i] + A73 * k3[i] + A74 * k4[i] + A75 * k5[i] + A76 * k6[i]);
@@ -141,19 +167,24 @@ export function dopri5(f: Rhs, t0: number, y0: ArrayLike<number>, tEnd: number, 
         sk[i] = atol[i] + rtol * Math.max(Math.abs(y[i]), Math.abs(y1[i]));
       }
       const e = weightedRms(n, err, sk);
-      if (!Number.isFinite(e) || !finite(k7)) {
-        // A non-finite stage: shrink hard and try again; the underflow test above ends a true blow-up.
+      if (!Number.isFinite(e) || !finite(y1) || !finite(k7)) {
         stats.rejected++;
+        nonFinite = true;
         h *= 0.1;
+        if (fixed !== undefined || h <= 1e-13 * span) {
+          truncated = `non-finite state at t = ${fmt(t)}`;
+          break outer;
+        }
         last = false;
         reject = true;
         continue;
       }
+      // Step-size proposal: PI control (dopri5.f's "Lund stabilisation", β = 0.04), limited to [h/5, 10h].
       const fac11 = Math.pow(e, EXPO1);
       let fac = fac11 / Math.pow(facold, BETA);
       fac = Math.max(1 / FAC2, Math.min(1 / FAC1, fac / SAFE));
       let hNew = h / fac;
-      if (e <= 1) {
+      if (e <= 1 || fixed !== undefined) {
         facold = Math.max(e, 1e-4);
         stats.steps++;
         const c = store.push(t, h);
@@ -169,15 +200,17 @@ export function dopri5(f: Rhs, t0: number, y0: ArrayLike<number>, tEnd: number, 
         y.set(y1);
         k1.set(k7); // FSAL
         t = tNew;
-        if (Math.abs(hNew) > hMax) hNew = hMax;
-        if (reject) hNew = Math.min(Math.abs(hNew), Math.abs(h));
+        nonFinite = false;
+        if (hNew > hMax) hNew = hMax;
+        if (reject) hNew = Math.min(hNew, h);
         reject = false;
-        if (!last) h = hNew;
+        // A step shortened to land on a segment end says little about the next segment: keep the proposal.
+        h = last && h < hProposal ? Math.max(hNew, hProposal) : hNew;
       } else {
         hNew = h / Math.min(1 / FAC1, fac11 / SAFE);
         reject = true;
         last = false;
-        if (stats.steps >= 1) stats.rejected++;
+        stats.rejected++;
         h = hNew;
       }
     }
@@ -193,6 +226,7 @@ export function dopri5(f: Rhs, t0: number, y0: ArrayLike<number>, tEnd: number, 
     truncated,
     stats,
     at(tq: number, out = new Float64Array(n)): Float64Array {
+      if (Number.isNaN(tq)) { out.fill(NaN); return out; }
       if (store.count === 0 || tq >= tReached) { out.set(yEnd); return out; }
       const tc = Math.max(tq, t0);
       const i = store.find(tc);
@@ -200,6 +234,7 @@ export function dopri5(f: Rhs, t0: number, y0: ArrayLike<number>, tEnd: number, 
       const s1 = 1 - s;
       const off = i * 5 * n;
       const c = store.coef;
+      // CONTD5: y0 + s(Δy + (1−s)(b + s(c + (1−s)d))), a quartic in s that matches y, f at both ends.
       for (let j = 0; j < n; j++) {
         out[j] = c[off + j] + s * (c[off + n + j] + s1 * (c[off + 2 * n + j] + s * (c[off + 3 * n + j] + s1 * c[off + 4 * n + j])));
       }
@@ -208,7 +243,10 @@ export function dopri5(f: Rhs, t0: number, y0: ArrayLike<number>, tEnd: number, 
   };
 }
 
-/** Hairer's HINIT: a first step from the size of y, f and an estimate of the second derivative. */
+/**
+ * Hairer's HINIT (book §II.4, "Starting step size"): h with h⁵·max(‖f0‖, ‖y''‖) = 0.01 in the error norm,
+ * y'' estimated from one explicit Euler step, and never more than 100× the crude guess 0.01‖y0‖/‖f0‖.
+ */
 function initialStep(
   f: Rhs, t: number, y: Float64Array, f0: Float64Array, span: number, hMax: number,
   rtol: number, atol: Float64Array, seg: number, n: number,
@@ -217,7 +255,7 @@ function initialStep(
   for (let i = 0; i < n; i++) sk[i] = atol[i] + rtol * Math.abs(y[i]);
   const d0 = weightedRms(n, y, sk);
   const d1 = weightedRms(n, f0, sk);
-  let h = d0 <= 1e-10 || d1 <= 1e-10 ? 1e-6 : 0.01 * (d0 / d1);
+  let h = d0 < 1e-5 || d1 < 1e-5 ? 1e-6 : 0.01 * (d0 / d1);
   h = Math.min(h, hMax, span);
   for (let i = 0; i < n; i++) tmp[i] = y[i] + h * f0[i];
   f(t + h, tmp, f1, seg);

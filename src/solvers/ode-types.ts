@@ -22,6 +22,11 @@ export interface OdeOptions {
   hMax?: number;
   /** Initial step; chosen automatically (Hairer's algorithm) when absent. */
   h0?: number;
+  /**
+   * Take steps of exactly this size, without error control (every step is accepted; the last step of each
+   * segment is shortened to land on its end). For order tests and benchmarks only: models never set it.
+   */
+  fixedStep?: number;
 }
 
 export interface SolveStats {
