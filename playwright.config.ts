@@ -8,6 +8,8 @@ import { resolve } from 'node:path';
 
 export const HTTP_PORT = 4173;
 export const SUB_PATH = '/courses/vib/';
+/** A second origin for the LMS fixture page that embeds the demos cross-origin. */
+export const LMS_PORT = 4174;
 
 export default defineConfig({
   testDir: 'tests/e2e',
@@ -27,10 +29,18 @@ export default defineConfig({
     { name: 'http', use: { baseURL: `http://127.0.0.1:${HTTP_PORT}${SUB_PATH}` } },
     { name: 'file', use: { baseURL: pathToFileURL(resolve('dist')).href + '/' } },
   ],
-  webServer: {
-    command: `node scripts/serve-dist.mjs ${HTTP_PORT} ${SUB_PATH}`,
-    url: `http://127.0.0.1:${HTTP_PORT}${SUB_PATH}index.html`,
-    reuseExistingServer: !process.env.CI,
-    stdout: 'ignore',
-  },
+  webServer: [
+    {
+      command: `node scripts/serve-dist.mjs ${HTTP_PORT} ${SUB_PATH}`,
+      url: `http://127.0.0.1:${HTTP_PORT}${SUB_PATH}index.html`,
+      reuseExistingServer: !process.env.CI,
+      stdout: 'ignore',
+    },
+    {
+      command: `node scripts/serve-dist.mjs ${LMS_PORT} /lms/ examples`,
+      url: `http://127.0.0.1:${LMS_PORT}/lms/embed-parent.html`,
+      reuseExistingServer: !process.env.CI,
+      stdout: 'ignore',
+    },
+  ],
 });

@@ -82,7 +82,7 @@ export function postHeight(origin: () => string | null): void {
   let last = 0;
   const send = (): void => {
     const o = origin();
-    const hgt = Math.ceil(document.documentElement.scrollHeight);
+    const hgt = preferredHeight();
     if (!o || hgt === last) return;
     last = hgt;
     window.parent.postMessage({ type: 'vibrationlab:height', height: hgt, version: VERSION }, o);
@@ -90,4 +90,14 @@ export function postHeight(origin: () => string | null): void {
   new ResizeObserver(send).observe(document.body);
   addEventListener('message', () => setTimeout(send, 0));
   send();
+}
+
+/** The height the page would like: its header plus its tallest column (each column may scroll inside the frame). */
+function preferredHeight(): number {
+  const main = document.getElementById('main');
+  const layout = main?.querySelector<HTMLElement>('.layout');
+  if (!main || !layout || document.documentElement.classList.contains('compact')) return Math.ceil(document.documentElement.scrollHeight);
+  const cols = [...layout.children].map((c) => (c as HTMLElement).scrollHeight);
+  const above = layout.getBoundingClientRect().top - main.getBoundingClientRect().top;
+  return Math.ceil(above + Math.max(0, ...cols) + 16);
 }

@@ -27,6 +27,7 @@ import { describeState, liveDescription } from './scene-description.ts';
 import { attachDataTable } from './data-table.ts';
 import { installEmbedApi, postHeight } from './embed-api.ts';
 import type { ShellContext } from './context.ts';
+import { installCompactLayout } from './compact-layout.ts';
 
 export interface DemoHandle {
   state(): { params: Params; t: number; playing: boolean; derived: Derived; frame: Frame; truncated: false | string };
@@ -181,6 +182,7 @@ export function mountDemo(view: DemoView): DemoHandle {
   teachingPanel(need('teaching'), model, (p) => setParams({ ...page.params, ...p }), model.text?.instructor ?? null);
 
   recompute();
+  installCompactLayout(page.embed, () => requestAnimationFrame(() => redrawPlots()));
   installKeys(() => bar.el.querySelector<HTMLButtonElement>('[data-action="play"]')!.click());
   new ResizeObserver(() => redrawPlots()).observe(need('plots'));
   matchMedia('(prefers-color-scheme: dark)').addEventListener('change', () => redrawPlots());

@@ -9,11 +9,13 @@ import { resolve } from 'node:path';
 export interface PageLog {
   errors: string[];
   offsite: string[];
+  /** Other origins a test opens on purpose (the LMS fixture page). */
+  allowedOrigins: string[];
 }
 
 export const test = base.extend<{ log: PageLog }>({
   log: async ({ page, baseURL }, use) => {
-    const log: PageLog = { errors: [], offsite: [] };
+    const log: PageLog = { errors: [], offsite: [], allowedOrigins: [] };
     page.on('console', (m) => { if (m.type() === 'error') log.errors.push(m.text()); });
     page.on('pageerror', (e) => log.errors.push(`pageerror: ${e.message}`));
     const home = new URL(baseURL ?? 'http://127.0.0.1/');
@@ -23,7 +25,7 @@ export const test = base.extend<{ log: PageLog }>({
       if (u.protocol === 'data:' || u.protocol === 'blob:' || u.protocol === 'about:') return;
       if (home.protocol === 'file:') {
         if (u.protocol !== 'file:' || !resolve(fileURLToPath(u)).startsWith(distDir)) log.offsite.push(r.url());
-      } else if (u.origin !== home.origin) log.offsite.push(r.url());
+      } else if (u.origin !== home.origin && !log.allowedOrigins.includes(u.origin)) log.offsite.push(r.url());
     });
     await use(log);
     expect(log.errors, 'console errors').toEqual([]);
