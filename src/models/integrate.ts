@@ -22,11 +22,11 @@ export interface TimeSystem {
 
 /**
  * The largest number of integrator steps one solve may take: the dense output keeps 5·n numbers a step, so the
- * cap holds it to about 3 million numbers (24 MB) — 300 000 steps for one mass, 100 000 for three — which covers
+ * cap holds it to about 4 million numbers (32 MB) — 400 000 steps for one mass, 133 000 for three — which covers
  * every setting inside the slider ranges and ends a solve in well under a second.
  */
 export function stepCap(dimension: number): number {
-  return Math.max(50_000, Math.floor(3e6 / (5 * Math.max(1, dimension))));
+  return Math.max(50_000, Math.floor(4e6 / (5 * Math.max(1, dimension))));
 }
 
 export function integrate(sys: TimeSystem, channels: readonly string[], map: ChannelMap): Trajectory {
