@@ -1,0 +1,96 @@
+/** `pulse`: the pure definition (parameters, model binding, outputs) of the load-pulse demo. */
+import type { DemoModel } from '../../core/demo-model.ts';
+import { num as n, word } from '../../core/demo-model.ts';
+import { num, words } from '../../core/param-builders.ts';
+import type { Params } from '../../core/param.ts';
+import { integrate } from '../../models/integrate.ts';
+import {
+  PULSE_SHAPES, PULSE_SHAPE_LABELS, loadBreakpoints, loadSegments, segmentLoad, type PulseShape,
+} from '../../models/pulse-load.ts';
+import { pulsePeak } from '../../models/pulse-peak.ts';
+
+interface PulseInputs {
+  shape: PulseShape;
+  m: number;
+  k: number;
+  zeta: number;
+  F0: number;
+  td: number;
+  tEnd: number;
+}
+
+function read(p: Params): PulseInputs {
+  return {
+    shape: word(p, 'shape') as PulseShape,
+    m: n(p, 'm'), k: n(p, 'k'), zeta: n(p, 'zeta'), F0: n(p, 'F0'), td: n(p, 'td'), tEnd: n(p, 'tEnd'),
+  };
+}
+
+export const pulse: DemoModel = {
+  id: 'pulse',
+  title: 'Response to a load pulse',
+  kind: 'time',
+  params: [
+    words('shape', 'Load shape', PULSE_SHAPES, 'rectangular', { ...PULSE_SHAPE_LABELS }),
+    num('m', 'Mass', 'm', 'kg', [1, 20], 5, '(0, 1e6]', { step: 0.1 }),
+    num('k', 'Stiffness', 'k', 'N/m', [50, 1000], 200, '(0, 1e9]', { step: 1 }),
+    num('zeta', 'Damping ratio', 'ζ', '', [0, 1], 0, '[0, 100]', { step: 0.01 }),
+    num('F0', 'Peak load', 'F₀', 'N', [1, 100], 10, '(0, 1e9]', { step: 0.1 }),
+    num('td', 'Pulse duration', 't_d', 's', [0.05, 10], 2, '(0, 1000]', { step: 0.01 }),
+    num('tEnd', 'Duration', 't_end', 's', [1, 30], 10, '(0, 1000]', { step: 0.5 }),
+  ],
+  channels: [
+    { key: 'F', label: 'Load', symbol: 'F', unit: 'N' },
+    { key: 'x', label: 'Displacement', symbol: 'x', unit: 'm' },
+    { key: 'u', label: 'Normalized displacement x/(F₀/k)', symbol: 'u', unit: '' },
+  ],
+  derived: [
+    { key: 'wn', label: 'Natural frequency', symbol: 'ωn', unit: 'rad/s' },
+    { key: 'fn', label: 'Natural frequency', symbol: 'fn', unit: 'Hz' },
+    { key: 'Tn', label: 'Natural period', symbol: 'Tn', unit: 's' },
+    { key: 'tdOverTn', label: 'Pulse duration / natural period', symbol: 't_d/Tn', unit: '' },
+    { key: 'uMax', label: 'Peak of |u| (dynamic load factor)', symbol: 'u_max', unit: '' },
+  ],
+  derive(p) {
+    const q = read(p);
+    const wn = Math.sqrt(q.k / q.m);
+    const Tn = (2 * Math.PI) / wn;
+    const notes: string[] = [];
+    const peak = pulsePeak(q.shape, wn, q.zeta, q.td);
+    if (!peak.exact) notes.push('The load lasts so many oscillations that the peak search stopped early: uMax is the largest peak found, a lower bound.');
+    let tdOverTn: number | null = q.td / Tn;
+    if (q.shape === 'step') {
+      tdOverTn = null;
+      notes.push('A step load has no duration: td does not apply, so td/Tn is null.');
+    }
+    return { values: { wn, fn: wn / (2 * Math.PI), Tn, tdOverTn, uMax: peak.uMax }, notes };
+  },
+  solve(p) {
+    const q = read(p);
+    const wn = Math.sqrt(q.k / q.m);
+    const c = 2 * q.zeta * Math.sqrt(q.k * q.m);
+    const segs = loadSegments(q.shape, q.td);
+    const xs = q.F0 / q.k; // static deflection under F0: the scale of x
+    const { m, k, F0 } = q;
+    return integrate(
+      {
+        // Each step uses its own segment's load formula, so steps ending on a corner integrate it exactly.
+        rhs: (t, y, d, seg) => {
+          d[0] = y[1];
+          d[1] = (F0 * segmentLoad(segs[seg], t) - c * y[1] - k * y[0]) / m;
+        },
+        y0: [0, 0],
+        tEnd: q.tEnd,
+        scale: [xs, xs * wn],
+        breakpoints: loadBreakpoints(q.shape, q.td),
+        shortestPeriod: (2 * Math.PI) / wn,
+      },
+      ['F', 'x', 'u'],
+      (t, y, out, seg) => {
+        out[0] = F0 * segmentLoad(segs[seg], t);
+        out[1] = y[0];
+        out[2] = y[0] / xs;
+      },
+    );
+  },
+};
