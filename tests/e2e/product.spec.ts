@@ -1,0 +1,85 @@
+/**
+ * Generated for every demo page: every product feature used once — display settings (themes, units), exports
+ * (CSV, SVG, PNG), copy link, play/pause — with a CSP violation listener that must stay silent, no console error and
+ * no request off the page's origin (the `log` fixture). Runs over http and from file://.
+ */
+import { test, expect } from './fixtures.ts';
+import { demoPages } from './demo-pages.ts';
+import { JSDOM } from 'jsdom';
+import { readFileSync } from 'node:fs';
+import type { Page } from '@playwright/test';
+
+async function saved(page: Page, click: () => Promise<void>): Promise<{ name: string; data: Buffer }> {
+  const [dl] = await Promise.all([page.waitForEvent('download'), click()]);
+  const path = await dl.path();
+  return { name: dl.suggestedFilename(), data: readFileSync(path!) };
+}
+
+function parseCsv(text: string): string[][] {
+  return text.trimEnd().split('\r\n').map((line) => {
+    const out: string[] = [];
+    let f = '', q = false;
+    for (let i = 0; i < line.length; i++) {
+      const c = line[i];
+      if (q) { if (c === '"' && line[i + 1] === '"') { f += '"'; i++; } else if (c === '"') q = false; else f += c; }
+      else if (c === '"') q = true; else if (c === ',') { out.push(f); f = ''; } else f += c;
+    }
+    out.push(f);
+    return out;
+  });
+}
+
+for (const id of demoPages) {
+  test(`${id}: themes, units, exports, copy link and play raise no CSP violation`, async ({ page, log }) => {
+    void log;
+    await page.addInitScript(() => {
+      (window as unknown as { cspViolations: string[] }).cspViolations = [];
+      document.addEventListener('securitypolicyviolation', (e) => (window as unknown as { cspViolations: string[] }).cspViolations.push(`${e.violatedDirective} ${e.blockedURI}`));
+    });
+    await page.goto(`${id}.html?t=0.5`);
+    await page.waitForFunction(() => window.vibrationLab !== undefined);
+    expect(await page.locator('meta[http-equiv="Content-Security-Policy"]').getAttribute('content')).toContain("connect-src 'none'");
+
+    await page.locator('[data-action="display"]').click();
+    for (const theme of ['dark', 'projector', 'light']) {
+      await page.locator(`input[data-setting="theme"][value="${theme}"]`).check();
+      expect(await page.evaluate(() => document.documentElement.dataset.theme)).toBe(theme);
+    }
+    await page.locator('input[data-setting="angle"][value="deg"]').check();
+    await page.locator('input[data-setting="freq"][value="Hz"]').check();
+    await page.locator('dialog[open] [data-action="close-dialog"]').click();
+    const text = await page.locator('main').innerText();
+    expect(text).not.toMatch(/NaN|Infinity|undefined/);
+
+    await page.locator('[data-action="export"]').click();
+    const csvButton = page.locator('[data-export="csv"]');
+    if (await csvButton.count()) {
+      const csv = await saved(page, () => csvButton.click());
+      expect(csv.name).toBe(`vibration-lab-${id}.csv`);
+      const rows = parseCsv(csv.data.toString('utf8'));
+      expect(rows[0][0]).toBe('t [s]');
+      expect(rows[0].slice(-2)).toEqual(['parameter', 'value']);
+      expect(new Set(rows.map((r) => r.length)).size).toBe(1);
+      expect(rows.length).toBeGreaterThan(20);
+      for (const r of rows.slice(1, 20)) for (const c of r.slice(0, -2)) expect(Number.isFinite(Number(c))).toBe(true);
+      expect(rows.some((r) => r.at(-2) === 'version')).toBe(true);
+    }
+    const svg = await saved(page, () => page.locator('[data-export="svg-scene"]').click());
+    const doc = new JSDOM(svg.data.toString('utf8'), { contentType: 'image/svg+xml' }).window.document;
+    expect(doc.documentElement.tagName).toBe('svg');
+    expect(doc.querySelectorAll('path, rect, line, circle').length).toBeGreaterThan(3);
+    const firstPlot = page.locator('[data-export^="png-"]').nth(1);
+    const png = await saved(page, () => firstPlot.click());
+    expect(png.data.subarray(0, 8)).toEqual(Buffer.from([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a]));
+    expect(png.data.readUInt32BE(16)).toBeGreaterThan(300);
+    expect(png.data.readUInt32BE(20)).toBeGreaterThan(100);
+    await page.locator('dialog[open] [data-action="close-dialog"]').click();
+
+    await page.locator('[data-action="copy-link"]').click();
+    await expect(page.locator('#status')).toContainText(/[Ll]ink/);
+    await page.locator('[data-action="play"]').click();
+    await page.waitForTimeout(250);
+    await page.locator('[data-action="play"]').click();
+    expect(await page.evaluate(() => (window as unknown as { cspViolations: string[] }).cspViolations)).toEqual([]);
+  });
+}
