@@ -67,5 +67,7 @@ function round(x: number): string {
 
 function roundCount(x: number): string {
   if (x < 1e4) return String(Math.round(x));
-  return Number(x.toPrecision(2)).toLocaleString('en-US');
+  if (x < 1e12) return Number(x.toPrecision(2)).toLocaleString('en-US');
+  const [m, e] = x.toExponential(1).split('e');
+  return `${m}×10^${Number(e)}`;
 }
