@@ -72,6 +72,14 @@ describe('blow-up and non-finite values', () => {
     }
   });
 
+  it('an empty interval is a trivial solution; a backward one is a programming error', () => {
+    const sol = dopri5((_t, y, d) => { d[0] = -y[0]; }, 1, [3], 1);
+    expect(sol.truncated).toBe(false);
+    expect(sol.stats).toEqual({ steps: 0, rejected: 0, evaluations: 0 });
+    expect(sol.at(1)[0]).toBe(3);
+    expect(() => dopri5((_t, y, d) => { d[0] = -y[0]; }, 1, [3], 0)).toThrow(RangeError);
+  });
+
   it('a non-finite initial state is reported without any step', () => {
     const sol = dopri5((_t, y, d) => { d[0] = -y[0]; }, 0, [NaN], 1);
     expect(sol.truncated).toMatch(/non-finite/);

@@ -14,7 +14,8 @@
  * - `rejected` counts every rejected step (dopri5.f skips those before the first accepted step), so that
  *   steps + rejected = attempts and evaluations = 6·attempts + 1 per segment start (+ 1 for HINIT);
  * - a non-finite stage is a rejection with h ← h/10; if h falls to 1e-13 of the interval the solve ends with
- *   'non-finite state'. The step-underflow test has a 10× margin (stage times stay ≥ 2 ulp apart).
+ *   'non-finite state'. The step-underflow test has a 10× margin
+ *   over dopri5.f's (h ≥ 100 ulp of t, so the stage times t + c_i·h stay well apart).
  */
 import type { OdeOptions, OdeSolution, Rhs, SolveStats } from './ode-types.ts';
 
