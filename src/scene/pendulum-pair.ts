@@ -1,0 +1,75 @@
+/**
+ * Two pendulums hanging from a hatched ceiling, joined by a spring between the true attachment points at
+ * distance a along each rod. Angles are drawn true size (never scaled); lengths are scaled so that the rods
+ * always fill the drawing, with a scale bar in metres. Bobs are sized by mass (radius ∝ ∛m: equal density).
+ * Keys: m1, m2, L, a, model; channels theta1, theta2.
+ */
+import { num, word } from '../core/demo-model.ts';
+import type { SceneSpec } from '../shell/demo-view.ts';
+import { label, scaleBar, spring, wall } from './parts.ts';
+import { pendulum, pointOnRod } from './pendulum-part.ts';
+import { setAttrs, svgEl } from './svg.ts';
+import { lengthText, niceLength } from './nice-length.ts';
+
+const W = 760, H = 340;
+const CEIL_Y = 30, ROD_PX = 230, GAP = 300;
+const PIVOTS = [W / 2 - GAP / 2, W / 2 + GAP / 2];
+
+/** Bob radius (px): 11 px for 1 kg, growing as the cube root of the mass. */
+export function bobRadius(m: number): number {
+  return Math.min(32, Math.max(5, 11 * Math.cbrt(m)));
+}
+
+export function pendulumPairScene(opts: { label: string }): SceneSpec {
+  return {
+    width: W, height: H, label: opts.label,
+    build(stage) {
+      wall(stage, PIVOTS[0] - 90, CEIL_Y - 18, GAP + 180, 18, 'bottom');
+      const ghosts = PIVOTS.map(() => pendulum(stage, { ghost: true }));
+      const arcs = PIVOTS.map(() => svgEl('path', { class: 'angle-arc', fill: 'none', stroke: 'var(--muted)', 'stroke-width': 1.5 }, stage.layer));
+      const spr = spring(stage, { coils: 12, width: 7, cls: 'coupling-spring' });
+      const bodies = PIVOTS.map((_, i) => pendulum(stage, { label: i === 0 ? 'm₁' : 'm₂' }));
+      const pins = PIVOTS.map(() => svgEl('circle', { class: 'spring-pin', r: 3.5, fill: 'var(--spring)' }, stage.layer));
+      const angleLabels = PIVOTS.map(() => label(stage, 'angle-label'));
+      const bar = scaleBar(stage);
+      const note = label(stage, 'rest-mark');
+      return (p, f) => {
+        const L = num(p, 'L'), a = Math.min(num(p, 'a'), L);
+        const pxPerM = ROD_PX / L;
+        const th = [f.theta1, f.theta2];
+        const r = [bobRadius(num(p, 'm1')), bobRadius(num(p, 'm2'))];
+        const att = PIVOTS.map((x, i) => pointOnRod(x, CEIL_Y, th[i], a * pxPerM));
+        PIVOTS.forEach((x, i) => {
+          ghosts[i].set({ x, y: CEIL_Y, angle: 0, length: ROD_PX, radius: r[i] });
+          bodies[i].set({ x, y: CEIL_Y, angle: th[i], length: ROD_PX, radius: r[i] });
+          setAttrs(pins[i], { cx: att[i].x, cy: att[i].y });
+          arcs[i].setAttribute('d', arcPath(x, CEIL_Y, th[i], 62));
+          const side = i === 0 ? -1 : 1;
+          angleLabels[i].set(`θ${i === 0 ? '₁' : '₂'} = ${angleText(th[i])}`, x + side * 16, CEIL_Y + 22, i === 0 ? 'end' : 'start');
+        });
+        spr.set(att[0].x, att[0].y, att[1].x, att[1].y);
+        const barM = niceLength(70 / pxPerM);
+        bar.set(W - 150, H - 16, barM * pxPerM, lengthText(barM));
+        note.set(word(p, 'model') === 'nonlinear'
+          ? 'Nonlinear model: full gravity torque; the spring force is taken as horizontal'
+          : 'Linear model: small-angle equations', 12, H - 12, 'start');
+      };
+    },
+  };
+}
+
+/** The arc from the downward vertical to the rod at radius r (px) around the pivot. */
+function arcPath(x: number, y: number, angle: number, r: number): string {
+  if (Math.abs(angle) < 1e-4) return '';
+  const end = pointOnRod(x, y, angle, r);
+  // Screen y points down, so turning from "down" towards +x is counter-clockwise on screen: sweep 0.
+  const sweep = angle > 0 ? 0 : 1;
+  const large = Math.abs(angle) > Math.PI ? 1 : 0;
+  return `M${x} ${y + r} A${r} ${r} 0 ${large} ${sweep} ${end.x.toFixed(2)} ${end.y.toFixed(2)}`;
+}
+
+/** "+0.100 rad (+5.7°)": fixed decimals so the label does not jitter while playing; a true minus sign. */
+function angleText(v: number): string {
+  const sign = (x: string): string => (x.startsWith('-') ? `−${x.slice(1)}` : `+${x}`).replace(/^[+−](0\.0+)$/, '$1');
+  return `${sign(v.toFixed(3))} rad (${sign(((v * 180) / Math.PI).toFixed(1))}°)`;
+}
