@@ -4,6 +4,7 @@
  * Keys (spec): m1…mn, k1…kn, c1…cn, x10…xn0, v10…vn0, tEnd; channels x1…xn, v1…vn; derived w, f, modes.
  */
 import type { DemoModel } from '../core/demo-model.ts';
+import type { DemoText } from '../core/demo-text.ts';
 import { num as n } from '../core/demo-model.ts';
 import { num } from '../core/param-builders.ts';
 import type { NumberParam, Params } from '../core/param.ts';
@@ -73,13 +74,14 @@ function chainChannels(count: number): ChannelDesc[] {
   ];
 }
 
-export function chainDemo(count: number, id: string, title: string): DemoModel {
+export function chainDemo(count: number, id: string, title: string, text?: DemoText): DemoModel {
   const channels = chainChannels(count);
   const keys = channels.map((c) => c.key);
   return {
     id,
     title,
     kind: 'time',
+    text,
     params: chainParams(count),
     channels,
     derived: [
