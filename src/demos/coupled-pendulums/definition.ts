@@ -5,6 +5,7 @@ import { num, words } from '../../core/param-builders.ts';
 import type { Params } from '../../core/param.ts';
 import { fmtNum } from '../../core/param.ts';
 import { integrate } from '../../models/integrate.ts';
+import { coupledPendulumsText } from './text.ts';
 import {
   beatFrequency, coupledEnergies, coupledRhs, linearFrequencies, type CoupledPendulumParams, type PendulumModel,
 } from '../../models/coupled-pendulums.ts';
@@ -23,6 +24,7 @@ export const coupledPendulums: DemoModel = {
   id: 'coupled-pendulums',
   title: 'Coupled pendulums',
   kind: 'time',
+  text: coupledPendulumsText,
   params: [
     words('model', 'Model', ['linear', 'nonlinear'], 'linear', { linear: 'Linear (small angles)', nonlinear: 'Nonlinear' }),
     num('m1', 'Bob mass 1', 'm₁', 'kg', [0.1, 20], 1, '(0, 1e6]', { step: 0.1 }),
