@@ -6,10 +6,12 @@ import { defineConfig } from '@playwright/test';
 import { pathToFileURL } from 'node:url';
 import { resolve } from 'node:path';
 
-export const HTTP_PORT = 4173;
+/** The build under test: dist/, or VL_DIST. */
+export const DIST = process.env.VL_DIST ?? 'dist';
+export const HTTP_PORT = Number(process.env.VL_PORT ?? 4173);
 export const SUB_PATH = '/courses/vib/';
 /** A second origin for the LMS fixture page that embeds the demos cross-origin. */
-export const LMS_PORT = 4174;
+export const LMS_PORT = HTTP_PORT + 1;
 
 export default defineConfig({
   testDir: 'tests/e2e',
@@ -27,11 +29,11 @@ export default defineConfig({
   },
   projects: [
     { name: 'http', use: { baseURL: `http://127.0.0.1:${HTTP_PORT}${SUB_PATH}` } },
-    { name: 'file', use: { baseURL: pathToFileURL(resolve('dist')).href + '/' } },
+    { name: 'file', use: { baseURL: pathToFileURL(resolve(DIST)).href + '/' } },
   ],
   webServer: [
     {
-      command: `node scripts/serve-dist.mjs ${HTTP_PORT} ${SUB_PATH}`,
+      command: `node scripts/serve-dist.mjs ${HTTP_PORT} ${SUB_PATH} ${DIST}`,
       url: `http://127.0.0.1:${HTTP_PORT}${SUB_PATH}index.html`,
       reuseExistingServer: !process.env.CI,
       stdout: 'ignore',

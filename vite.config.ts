@@ -11,6 +11,8 @@ import { pagesPlugin, classicScriptsPlugin, katexWoff2Plugin } from './build/pag
 import { pageIds } from './build/page-list.ts';
 
 const root = import.meta.dirname;
+/** VL_DIST moves the output (e.g. to test one build while another is written); default dist/. */
+const outDir = resolve(root, process.env.VL_DIST ?? 'dist');
 
 function envName(page: string): string {
   return `page_${page.replace(/[^A-Za-z0-9]/g, '_')}`;
@@ -21,7 +23,7 @@ for (const page of pageIds) {
   environments[envName(page)] = {
     consumer: 'client',
     build: {
-      outDir: resolve(root, 'dist'),
+      outDir,
       emptyOutDir: false,
       cssCodeSplit: false,
       modulePreload: false,
@@ -43,7 +45,7 @@ export default defineConfig({
   builder: {
     async buildApp(builder) {
       const { rmSync } = await import('node:fs');
-      rmSync(resolve(root, 'dist'), { recursive: true, force: true });
+      rmSync(outDir, { recursive: true, force: true });
       for (const page of pageIds) await builder.build(builder.environments[envName(page)]);
     },
   },

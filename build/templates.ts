@@ -48,7 +48,8 @@ function footer(): string {
 export function demoBody(model: DemoModel): string {
   const t = model.text;
   if (!t) throw new Error(`demo ${model.id} has no text`);
-  const eqs = t.equations.map((e) => `<div class="eq">${tex(e, true)}</div>`).join('\n');
+  // Focusable, so a formula wider than its column can be scrolled from the keyboard too.
+  const eqs = t.equations.map((e, i) => `<div class="eq" tabindex="0" role="group" aria-label="Equation ${i + 1}">${tex(e, true)}</div>`).join('\n');
   const diffs = t.differences.map((d) => `<li>${renderTexIn(d)}</li>`).join('\n');
   return `${header(model.title)}
 <main class="demo" id="main" data-demo="${esc(model.id)}">

@@ -5,7 +5,7 @@ import type { PlotView } from '../plots/plot-view.ts';
 
 export function attachDataTable(plot: PlotView): { refresh(): void } {
   const details = h('details', { class: 'data-table' }, h('summary', {}, 'Data table'));
-  const holder = h('div', { class: 'table-scroll' });
+  const holder = h('div', { class: 'table-scroll', tabindex: 0, role: 'region', 'aria-label': 'Data table (scrolls)' });
   details.append(holder);
   plot.root.append(details);
   const render = (): void => {

@@ -14,15 +14,16 @@ export function describeState(model: DemoModel, p: Params, d: Derived): string {
     if (desc.kind === 'word') parts.push(`${desc.label}: ${desc.wordLabels?.[String(v)] ?? v}`);
     else parts.push(`${symbolText(desc.symbol)} = ${formatValue(Number(v))}${desc.unit ? ` ${desc.unit}` : ''}`);
   }
-  const results: string[] = [];
+  // The regime words (underdamped, rotation…) first: they say most about the motion; then a few numbers.
+  const words: string[] = [];
+  const numbers: string[] = [];
   for (const r of model.derived) {
     if (r.show === 'data') continue;
     const v: DerivedValue | undefined = d.values[r.key];
-    if (typeof v === 'number') results.push(`${r.label} ${symbolText(r.symbol)} ${formatValue(v)}${r.unit ? ` ${r.unit}` : ''}`);
-    else if (typeof v === 'string') results.push(`${r.label}: ${v}`);
-    if (results.length >= 4) break;
+    if (typeof v === 'string') words.push(`${r.label}: ${v}`);
+    else if (typeof v === 'number' && numbers.length < 3) numbers.push(`${r.label} ${symbolText(r.symbol)} ${formatValue(v)}${r.unit ? ` ${r.unit}` : ''}`);
   }
-  return `${model.title}. ${parts.join(', ')}. ${results.join('; ')}.`;
+  return `${model.title}. ${[...words, ...numbers].join('; ')}. Parameters: ${parts.join(', ')}.`;
 }
 
 export function liveDescription(el: HTMLElement, delayMs = 900): (text: string) => void {

@@ -20,5 +20,5 @@ export class Solver {
   solve(f: Derivative, x: number, y0: number[], xend: number, solOut?: OutputFunction): {
     y: number[]; outcome: Outcome; nStep: number; xEnd: number; nAccept: number; nReject: number; nEval: number;
   };
-  static grid(dt: number, out: (x: number, y: number[]) => boolean | void): OutputFunction;
+  grid(dt: number, out: (x: number, y: number[]) => boolean | void): OutputFunction;
 }

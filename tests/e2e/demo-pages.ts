@@ -2,7 +2,7 @@
 import { readdirSync } from 'node:fs';
 import { resolve } from 'node:path';
 
-export const demoPages: string[] = readdirSync(resolve('dist'))
+export const demoPages: string[] = readdirSync(resolve(process.env.VL_DIST ?? 'dist'))
   .filter((f) => f.endsWith('.html') && f !== 'index.html')
   .map((f) => f.replace(/\.html$/, ''))
   .sort();

@@ -1,0 +1,161 @@
+/**
+ * WCAG 2.2 AA by axe on every page, in each theme, paused and playing, and with each dialog open; plus
+ * keyboard-only tasks, reduced motion, the live region's rate, and touch on a phone viewport.
+ */
+import { test, expect, openDemo } from './fixtures.ts';
+import { demoPages } from './demo-pages.ts';
+import AxeBuilder from '@axe-core/playwright';
+import type { Page } from '@playwright/test';
+
+const TAGS = ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa', 'wcag22aa'];
+
+async function axe(page: Page, what: string): Promise<void> {
+  const r = await new AxeBuilder({ page }).withTags(TAGS).analyze();
+  const v = r.violations.map((x) => `${what}: ${x.id} (${x.impact}) ${x.nodes.slice(0, 3).map((n) => n.target.join(' ')).join(' | ')}`);
+  expect(v).toEqual([]);
+}
+
+async function setTheme(page: Page, theme: string): Promise<void> {
+  await page.evaluate((t) => { if (t === 'auto') delete document.documentElement.dataset.theme; else document.documentElement.dataset.theme = t; }, theme);
+}
+
+test('gallery: axe in every theme', async ({ page, log }) => {
+  void log;
+  await page.goto('index.html');
+  for (const theme of ['light', 'dark', 'projector']) {
+    await setTheme(page, theme);
+    await axe(page, `gallery ${theme}`);
+  }
+});
+
+for (const id of demoPages) {
+  test(`${id}: axe in every theme, paused and playing, with each dialog open`, async ({ page, log }) => {
+    void log;
+    await openDemo(page, id, 't=0.4');
+    for (const theme of ['light', 'dark', 'projector']) {
+      await setTheme(page, theme);
+      await axe(page, `${id} ${theme} paused`);
+    }
+    await setTheme(page, 'light');
+    await page.locator('[data-action="play"]').click();
+    await axe(page, `${id} playing`);
+    await page.locator('[data-action="play"]').click();
+    for (const dlg of ['embed', 'export', 'display']) {
+      await page.locator(`[data-action="${dlg}"]`).click();
+      await axe(page, `${id} ${dlg} dialog`);
+      await page.keyboard.press('Escape');
+    }
+    await page.locator('#about summary').click();
+    await page.locator('.data-table summary').first().click();
+    await axe(page, `${id} about and data table open`);
+  });
+
+  test(`${id}: keyboard only — set a value, play, pause, reset, export`, async ({ page, log }) => {
+    void log;
+    await openDemo(page, id, 't=0');
+    const before = await page.evaluate(() => JSON.stringify(window.vibrationLab!.state().params));
+    // Tab to the first slider and move it.
+    let found = false;
+    for (let i = 0; i < 60 && !found; i++) {
+      await page.keyboard.press('Tab');
+      found = await page.evaluate(() => document.activeElement?.matches('input.slider') ?? false);
+    }
+    expect(found).toBe(true);
+    await page.keyboard.press('End');
+    expect(await page.evaluate(() => JSON.stringify(window.vibrationLab!.state().params))).not.toBe(before);
+    // Play and pause with the keyboard from the play button.
+    await page.locator('[data-action="play"]').focus();
+    await page.keyboard.press('Enter');
+    await page.waitForTimeout(200);
+    expect(await page.evaluate(() => window.vibrationLab!.state().playing)).toBe(true);
+    await page.keyboard.press('Enter');
+    expect(await page.evaluate(() => window.vibrationLab!.state().playing)).toBe(false);
+    // Reset the parameters.
+    await page.locator('[data-action="reset-params"]').focus();
+    await page.keyboard.press('Enter');
+    expect(await page.evaluate(() => JSON.stringify(window.vibrationLab!.state().params))).toBe(before);
+    // Export dialog opens and closes by keyboard, focus lands inside it.
+    await page.locator('[data-action="export"]').focus();
+    await page.keyboard.press('Enter');
+    expect(await page.evaluate(() => document.activeElement?.closest('dialog[open]') !== null)).toBe(true);
+    await page.keyboard.press('Escape');
+    expect(await page.locator('dialog[open]').count()).toBe(0);
+    // Focus is visible: the focused control has an outline.
+    await page.locator('[data-action="play"]').focus();
+    await page.keyboard.press('Shift+Tab');
+    await page.keyboard.press('Tab');
+    const outline = await page.evaluate(() => getComputedStyle(document.activeElement!).outlineStyle);
+    expect(outline).not.toBe('none');
+  });
+}
+
+test('sliders follow the ARIA slider pattern with units in aria-valuetext; targets are at least 24 px', async ({ page, log }) => {
+  void log;
+  await openDemo(page, 'free');
+  const k = page.locator('input.slider[data-key="k"]');
+  expect(await k.getAttribute('aria-valuetext')).toBe('200 N/m');
+  await k.focus();
+  for (const key of ['ArrowUp', 'PageUp', 'Home', 'End', 'ArrowDown', 'PageDown']) {
+    const v0 = await k.inputValue();
+    await page.keyboard.press(key);
+    if (!(key === 'Home' && v0 === '50')) expect(await k.inputValue(), key).not.toBe(v0);
+  }
+  const small = await page.evaluate(() => [...document.querySelectorAll('button, input, select, summary, a')]
+    .filter((e) => (e as HTMLElement).offsetParent !== null && !e.closest('.katex, .visually-hidden') && !(e as HTMLElement).matches('.visually-hidden'))
+    .map((e) => ({ e: e.outerHTML.slice(0, 60), r: e.getBoundingClientRect() }))
+    .filter(({ r }) => r.width < 24 || r.height < 24)
+    .map(({ e, r }) => `${e} ${r.width}x${r.height}`));
+  expect(small).toEqual([]);
+});
+
+test.describe('reduced motion', () => {
+  test.use({ contextOptions: { reducedMotion: 'reduce' } });
+  test('no autoplay, but the scrubber and play still work', async ({ page, log }) => {
+    void log;
+    await page.goto('free.html');
+    await page.waitForFunction(() => window.vibrationLab !== undefined);
+    await page.waitForTimeout(300);
+    expect(await page.evaluate(() => window.vibrationLab!.state())).toMatchObject({ playing: false, t: 0 });
+    await page.locator('input.scrubber').fill('800');
+    expect(await page.evaluate(() => window.vibrationLab!.state().t)).toBeGreaterThan(1);
+    await page.locator('[data-action="play"]').click();
+    expect(await page.evaluate(() => window.vibrationLab!.state().playing)).toBe(true);
+  });
+});
+
+test('the live description updates after a change settles, never per frame', async ({ page, log }) => {
+  void log;
+  await page.goto('free.html');
+  await page.waitForFunction(() => window.vibrationLab !== undefined);
+  await page.waitForTimeout(1300);
+  const live = page.locator('#scene-description');
+  await expect(live).toHaveAttribute('aria-live', 'polite');
+  await expect(live).toContainText('underdamped');
+  const n0 = Number(await live.getAttribute('data-updates'));
+  await page.waitForTimeout(1500); // playing: ~90 frames
+  expect(Number(await live.getAttribute('data-updates'))).toBe(n0);
+  await page.locator('input.num[data-key="zeta"]').fill('2');
+  await page.locator('input.num[data-key="zeta"]').press('Enter');
+  await expect(live).toContainText('overdamped');
+  expect(Number(await live.getAttribute('data-updates'))).toBe(n0 + 1);
+});
+
+test.describe('phone', () => {
+  test.use({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
+  for (const id of demoPages) {
+    test(`${id}: no horizontal scroll, controls reachable, touch moves a slider`, async ({ page, log }) => {
+      void log;
+      await openDemo(page, id, 't=0.2');
+      const sw = await page.evaluate(() => document.documentElement.scrollWidth);
+      expect(sw).toBeLessThanOrEqual(390);
+      const slider = page.locator('input.slider').first();
+      await slider.scrollIntoViewIfNeeded();
+      const box = (await slider.boundingBox())!;
+      const before = await slider.inputValue();
+      await page.touchscreen.tap(box.x + box.width * 0.9, box.y + box.height / 2);
+      expect(await slider.inputValue()).not.toBe(before);
+      await page.locator('[data-action="play"]').tap();
+      expect(await page.evaluate(() => window.vibrationLab!.state().playing)).toBe(true);
+    });
+  }
+});
