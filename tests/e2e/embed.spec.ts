@@ -104,7 +104,6 @@ test('postMessage from a sibling frame is ignored', async ({ page, log }) => {
     const sib = window.frames[1] as Window & { got?: unknown[] };
     sib.got = [];
     sib.addEventListener('message', (e) => sib.got!.push(e.data));
-    window.frames[0].postMessage.call(window.frames[0], { type: 'vibrationlab:set', params: { k: 999 } }, origin);
     (sib as unknown as { eval(s: string): void }).eval(`parent.frames[0].postMessage({ type: 'vibrationlab:set', params: { k: 999 } }, '${origin}')`);
   }, new URL(DEMO).origin);
   await page.waitForTimeout(300);
