@@ -9,6 +9,7 @@ import { defineConfig, type UserConfig } from 'vite';
 import { resolve } from 'node:path';
 import { pagesPlugin, classicScriptsPlugin, katexWoff2Plugin } from './build/pages-plugin.ts';
 import { pageIds } from './build/page-list.ts';
+import { noticesPlugin } from './build/notices-plugin.ts';
 
 const root = import.meta.dirname;
 /** VL_DIST moves the output (e.g. to test one build while another is written); default dist/. */
@@ -38,7 +39,7 @@ for (const page of pageIds) {
 
 export default defineConfig({
   base: './',
-  plugins: [pagesPlugin(), classicScriptsPlugin(), katexWoff2Plugin()],
+  plugins: [pagesPlugin(), classicScriptsPlugin(), katexWoff2Plugin(), noticesPlugin()],
   server: { open: false },
   build: { target: 'es2022' },
   environments,
