@@ -64,8 +64,8 @@ export function chainScene(o: ChainSceneOptions): SceneSpec {
           left = bx + bw / 2;
         }
         const barM = niceLength(100 / s);
-        bar.set(W - 150, 22, barM * s, lengthText(barM));
-        barLabel.set('displacement scale', W - 158, 26, 'end');
+        bar.set(W - 180, 22, barM * s, lengthText(barM));
+        barLabel.set('displacement scale', W - 188, 26, 'end');
       };
     },
   };

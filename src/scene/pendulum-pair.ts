@@ -9,6 +9,7 @@ import type { SceneSpec } from '../shell/demo-view.ts';
 import { label, scaleBar, spring, wall } from './parts.ts';
 import { pendulum, pointOnRod } from './pendulum-part.ts';
 import { setAttrs, svgEl } from './svg.ts';
+import type { Stage } from './stage.ts';
 import { lengthText, niceLength } from './nice-length.ts';
 
 const W = 760, H = 340;
@@ -30,7 +31,7 @@ export function pendulumPairScene(opts: { label: string }): SceneSpec {
       const spr = spring(stage, { coils: 12, width: 7, cls: 'coupling-spring' });
       const bodies = PIVOTS.map((_, i) => pendulum(stage, { label: i === 0 ? 'm₁' : 'm₂' }));
       const pins = PIVOTS.map(() => svgEl('circle', { class: 'spring-pin', r: 3.5, fill: 'var(--spring)' }, stage.layer));
-      const angleLabels = PIVOTS.map(() => label(stage, 'angle-label'));
+      const angleLabels = PIVOTS.map((x, i) => angleLabel(stage, x + (i === 0 ? -16 : 16), CEIL_Y + 22, i === 0 ? 'end' : 'start'));
       const bar = scaleBar(stage);
       const note = label(stage, 'rest-mark');
       return (p, f) => {
@@ -44,15 +45,12 @@ export function pendulumPairScene(opts: { label: string }): SceneSpec {
           bodies[i].set({ x, y: CEIL_Y, angle: th[i], length: ROD_PX, radius: r[i] });
           setAttrs(pins[i], { cx: att[i].x, cy: att[i].y });
           arcs[i].setAttribute('d', arcPath(x, CEIL_Y, th[i], 62));
-          const side = i === 0 ? -1 : 1;
-          angleLabels[i].set(`θ${i === 0 ? '₁' : '₂'} = ${angleText(th[i])}`, x + side * 16, CEIL_Y + 22, i === 0 ? 'end' : 'start');
+          angleLabels[i](`θ${i === 0 ? '₁' : '₂'} = ${signedFixed(th[i], 3)} rad`, ` (${signedFixed((th[i] * 180) / Math.PI, 1)}°)`);
         });
         spr.set(att[0].x, att[0].y, att[1].x, att[1].y);
         const barM = niceLength(70 / pxPerM);
         bar.set(W - 150, H - 16, barM * pxPerM, lengthText(barM));
-        note.set(word(p, 'model') === 'nonlinear'
-          ? 'Nonlinear model: full gravity torque; the spring force is taken as horizontal'
-          : 'Linear model: small-angle equations', 12, H - 12, 'start');
+        note.set(word(p, 'model') === 'nonlinear' ? 'Nonlinear model (spring force kept horizontal)' : 'Linear model (small angles)', 12, H - 12, 'start');
       };
     },
   };
@@ -68,8 +66,17 @@ function arcPath(x: number, y: number, angle: number, r: number): string {
   return `M${x} ${y + r} A${r} ${r} 0 ${large} ${sweep} ${end.x.toFixed(2)} ${end.y.toFixed(2)}`;
 }
 
-/** "+0.100 rad (+5.7°)": fixed decimals so the label does not jitter while playing; a true minus sign. */
-function angleText(v: number): string {
-  const sign = (x: string): string => (x.startsWith('-') ? `−${x.slice(1)}` : `+${x}`).replace(/^[+−](0\.0+)$/, '$1');
-  return `${sign(v.toFixed(3))} rad (${sign(((v * 180) / Math.PI).toFixed(1))}°)`;
+/** A fixed angle readout: the value in rad and, in a part that narrow screens hide, in degrees. */
+function angleLabel(stage: Stage, x: number, y: number, anchor: string): (rad: string, deg: string) => void {
+  const t = svgEl('text', { class: 'angle-label', x, y, 'text-anchor': anchor }, stage.layer);
+  const a = svgEl('tspan', {}, t);
+  const b = svgEl('tspan', { class: 'angle-deg' }, t);
+  return (rad, deg) => { a.textContent = rad; b.textContent = deg; };
+}
+
+/** "+0.100", "−0.487", "0.000": fixed decimals so the label does not jitter while playing; a true minus sign. */
+function signedFixed(v: number, digits: number): string {
+  const s = v.toFixed(digits);
+  if (Number(s) === 0) return (0).toFixed(digits);
+  return s.startsWith('-') ? `−${s.slice(1)}` : `+${s}`;
 }
