@@ -19,8 +19,9 @@ const arr = (v: unknown): number[] => v as number[];
 describe('beam definition', () => {
   it('has the spec keys, defaults, slider and valid ranges, log sliders for E, ρ, A, I', () => {
     expect(beam.kind).toBe('shape');
-    expect(beam.params.map((d) => d.key)).toEqual(['bc', 'mode', 'E', 'rho', 'A', 'I', 'L']);
-    expect(p0).toEqual({ bc: 'clamped-free', mode: 1, E: 200e9, rho: 7850, A: 5e-4, I: 4.1667e-9, L: 1 });
+    // The spec's keys, then the page-only view keys (superposition amplitudes, rigid modes), all optional.
+    expect(beam.params.map((d) => d.key)).toEqual(['bc', 'mode', 'E', 'rho', 'A', 'I', 'L', 'view', 'a1', 'a2', 'a3', 'a4', 'rigid']);
+    expect(p0).toEqual({ bc: 'clamped-free', mode: 1, E: 200e9, rho: 7850, A: 5e-4, I: 4.1667e-9, L: 1, view: 'mode', a1: 0, a2: 0, a3: 0, a4: 0, rigid: 'hide' });
     const bc = beam.params[0];
     expect(bc.kind === 'word' && [...bc.words]).toEqual(['pinned-pinned', 'clamped-free', 'clamped-clamped', 'clamped-pinned', 'free-free']);
     const nums = Object.fromEntries(beam.params.filter((d): d is NumberParam => d.kind === 'number').map((d) => [d.key, d]));
@@ -118,5 +119,16 @@ describe('beam definition', () => {
       expect(Math.abs(traj.at(traj.tEnd).q)).toBeLessThan(1e-12);
       expect(traj.at(0).q).toBe(0);
     }
+  });
+
+  it('solve(), superposition view: the axis spans three periods of the slowest mode with a nonzero amplitude', () => {
+    const w = arr(beam.derive(p0).values.omega);
+    const at = (q: Params): number => beam.solve(withP({ view: 'superposition', mode: 6, ...q })).tEnd;
+    expect(at({})).toBeCloseTo((BEAM_PERIODS_SHOWN * 2 * Math.PI) / w[0], 14);
+    expect(at({ a2: 0.5, a4: 1 })).toBeCloseTo((BEAM_PERIODS_SHOWN * 2 * Math.PI) / w[1], 14);
+    // The channel stays the selected mode's q; the page-only keys change neither derived values nor the shape.
+    expect(beam.solve(withP({ view: 'superposition', mode: 6 })).channels).toEqual(['q']);
+    expect(beam.derive(withP({ view: 'superposition', a1: 1 })).values).toEqual(beam.derive(p0).values);
+    expect(beam.shape!(withP({ view: 'superposition', a3: 1, rigid: 'show' }), 11)).toEqual(beam.shape!(p0, 11));
   });
 });

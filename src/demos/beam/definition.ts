@@ -17,9 +17,29 @@ import { BEAM_BCS, BEAM_BC_LABELS, betaL, isBeamBc, type BeamBc } from '../../mo
 import { beamMode } from '../../models/beam/mode-shape.ts';
 import { interiorNodes } from '../../models/beam/nodes.ts';
 import { beamOmega, type BeamSection } from '../../models/beam/frequencies.ts';
+import { beamText } from './text.ts';
 
 /** Periods of the selected mode on the time axis. */
 export const BEAM_PERIODS_SHOWN = 3;
+
+/** Modes the page's superposition view adds up (amplitudes a1…a4). */
+export const SUPERPOSED_MODES = 4;
+const AMP_KEYS = ['a1', 'a2', 'a3', 'a4'] as const;
+
+/**
+ * The page's superposition view: the modal amplitudes a1…a4 (0 when absent). Page-only keys: they change
+ * neither the CLI's derived values nor its mode-shape series.
+ */
+export function superposedAmplitudes(p: Params): number[] {
+  return AMP_KEYS.map((k) => (typeof p[k] === 'number' ? (p[k] as number) : 0));
+}
+
+/** ω of the slowest mode the superposition view adds up (mode 1 when every amplitude is 0). */
+function slowestSuperposedOmega(p: Params): number {
+  const q = read(p);
+  const k = Math.max(0, superposedAmplitudes(p).findIndex((a) => a !== 0));
+  return beamOmega(betaL(q.bc, k + 1), q);
+}
 
 interface BeamParams extends BeamSection {
   bc: BeamBc;
@@ -57,6 +77,11 @@ export const beam: DemoModel = {
     num('A', 'Cross-section area', 'A', 'm²', [1e-5, 1e-2], 5e-4, '(0, 1e3]', { scale: 'log' }),
     num('I', 'Second moment of area', 'I', 'm⁴', [1e-10, 1e-5], 4.1667e-9, '(0, 1e4]', { scale: 'log' }),
     num('L', 'Length', 'L', 'm', [0.1, 20], 1, '(0, 1e4]', { step: 0.01 }),
+    // Page-only keys (not in the spec's table; they keep the page's view in its link): the superposition view,
+    // its modal amplitudes, and the free-free rigid-body modes in the overlay plot.
+    words('view', 'Animation', ['mode', 'superposition'], 'mode', { mode: 'The selected mode', superposition: 'Modes 1–4 superposed' }),
+    ...AMP_KEYS.map((k, i) => num(k, `Amplitude of mode ${i + 1} (superposition)`, `a_${i + 1}`, '', [-1, 1], 0, '[-10, 10]', { step: 0.05 })),
+    words('rigid', 'Free–free rigid-body modes', ['hide', 'show'], 'hide', { hide: 'Hidden', show: 'Shown in the overlay plot' }),
   ],
   channels: [{ key: 'q', label: 'Modal coordinate (w = φn(x)·q)', symbol: 'q', unit: '' }],
   derived: [
@@ -76,6 +101,7 @@ export const beam: DemoModel = {
     { id: 'timber', label: 'Timber joist', description: 'Softwood along the grain (E = 11 GPa, ρ = 500 kg/m³), 50 mm × 100 mm joist on edge, 4 m span.', params: { E: 11e9, rho: 500, ...JOIST, L: 4 } },
     { id: 'original', label: 'Original data', description: "The 2012 original's data set as given: E = 3e7, I = 170, A = 8.84, ρ = 7.86e3, L = 15 (mixed units, taken as consistent).", params: { E: 3e7, I: 170, A: 8.84, rho: 7.86e3, L: 15 } },
   ],
+  text: beamText,
   derive(p) {
     const q = read(p);
     const count = Math.max(8, q.mode);
@@ -114,7 +140,10 @@ export const beam: DemoModel = {
   },
   solve(p) {
     const wn = beamModeOmega(p);
-    const tEnd = (BEAM_PERIODS_SHOWN * 2 * Math.PI) / wn;
+    // The superposition view spans three periods of its slowest mode, so every mode in the sum completes
+    // at least three cycles.
+    const wAxis = p.view === 'superposition' ? slowestSuperposedOmega(p) : wn;
+    const tEnd = (BEAM_PERIODS_SHOWN * 2 * Math.PI) / wAxis;
     return fromFunction(tEnd, ['q'], (t, out) => { out[0] = Math.sin(wn * t); });
   },
   shape(p, points) {
