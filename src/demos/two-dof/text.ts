@@ -9,10 +9,11 @@ export const twoDofText: DemoText = {
   equations: [
     String.raw`\begin{aligned} m_1\ddot x_1 &+ (c_1+c_2)\,\dot x_1 - c_2\,\dot x_2 \\ &+ (k_1+k_2)\,x_1 - k_2\,x_2 = 0 \end{aligned}`,
     String.raw`\begin{aligned} m_2\ddot x_2 &- c_2\,\dot x_1 + c_2\,\dot x_2 \\ &- k_2\,x_1 + k_2\,x_2 = 0 \end{aligned}`,
-    String.raw`K = \begin{bmatrix} k_1+k_2 & -k_2 \\ -k_2 & k_2 \end{bmatrix},\quad M = \operatorname{diag}(m_1, m_2)`,
+    String.raw`K = \begin{bmatrix} k_1+k_2 & -k_2 \\ -k_2 & k_2 \end{bmatrix}`,
     String.raw`K\varphi = \omega^2 M\varphi,\quad \det(K - \omega^2 M) = 0`,
   ],
-  about: chainAbout(2, String.raw`<p>For equal masses $m$ and equal springs $k$ the determinant gives
+  about: chainAbout(2, String.raw`<p>Here $M = \operatorname{diag}(m_1, m_2)$, $K$ is the matrix shown above and $C$ has
+  its pattern with $c_1$, $c_2$. For equal masses $m$ and equal springs $k$ the determinant gives
   $\omega^2 = \tfrac{k}{m}\,\tfrac{3 \mp \sqrt 5}{2}$: $\omega_1 = 0.618\sqrt{k/m}$ with the blocks moving together
   ($\varphi_1 = [0.618,\ 1]$) and $\omega_2 = 1.618\sqrt{k/m}$ with them moving against each other
   ($\varphi_2 = [1,\ -0.618]$).</p>`),
