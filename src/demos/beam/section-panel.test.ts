@@ -1,0 +1,17 @@
+import { describe, it, expect } from 'vitest';
+import { equivalentRectangle, rectangleSection } from './section-panel.ts';
+
+describe('rectangular section helper', () => {
+  it('A = b·h and I = b·h³/12 from millimetres', () => {
+    const s = rectangleSection(50, 10);
+    expect(s.A).toBe(5e-4);
+    expect(s.I).toBeCloseTo(4.1667e-9, 13);
+    expect(rectangleSection(50, 100).I).toBeCloseTo(4.1667e-6, 10);
+  });
+
+  it('reads A and I back as the same rectangle', () => {
+    const r = equivalentRectangle(5e-3, (50 * 100 ** 3) / 12 / 1e12);
+    expect(r.b).toBeCloseTo(50, 10);
+    expect(r.h).toBeCloseTo(100, 10);
+  });
+});
