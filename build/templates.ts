@@ -3,6 +3,7 @@ import type { DemoModel } from '../src/core/demo-model.ts';
 import { CATEGORY_TITLES, type Category } from '../src/core/demo-text.ts';
 import { VERSION } from '../src/core/version.ts';
 import { renderTexIn, tex } from './tex.ts';
+import { msg } from '../src/i18n/messages.ts';
 import { cardDrawing } from './card-drawings.ts';
 import { pageIds } from './page-list.ts';
 
@@ -62,20 +63,20 @@ export function demoBody(model: DemoModel): string {
   <p id="status" class="status" role="status" aria-live="polite"></p>
   <p id="scene-description" class="visually-hidden" aria-live="polite"></p>
   <div class="layout">
-    <section class="controls" id="controls" aria-label="Parameters"></section>
-    <section class="stage" aria-label="Simulation">
+    <section class="controls" id="controls" aria-label="${msg.parameters}"></section>
+    <section class="stage" aria-label="${msg.simulation}">
       <div id="scene" class="scene"></div>
       <div id="transport" class="transport"></div>
       <div id="plots" class="plots"></div>
       <div id="teaching" class="teaching"></div>
     </section>
     <aside class="info">
-      <section class="readouts-box" aria-labelledby="readouts-h"><h2 id="readouts-h">Results</h2><div id="readouts"></div></section>
-      <section class="equations" aria-labelledby="eq-h"><h2 id="eq-h">Equations of motion</h2>${eqs}</section>
+      <section class="readouts-box" aria-labelledby="readouts-h"><h2 id="readouts-h">${msg.results}</h2><div id="readouts"></div></section>
+      <section class="equations" aria-labelledby="eq-h"><h2 id="eq-h">${msg.equations}</h2>${eqs}</section>
       <details class="about" id="about">
-        <summary>About this model</summary>
+        <summary>${msg.about}</summary>
         <div class="about-body">${renderTexIn(t.about)}</div>
-        <h3>How this differs from the original demonstration</h3>
+        <h3>${msg.differences}</h3>
         <ul class="differences">${diffs}</ul>
       </details>
     </aside>
@@ -99,7 +100,7 @@ export function galleryBody(list: readonly DemoModel[]): string {
       </a></li>`).join('\n');
     return `<section class="gallery-section" aria-labelledby="cat-${c}"><h2 id="cat-${c}">${CATEGORY_TITLES[c]}</h2><ul class="cards">${cards}</ul></section>`;
   }).join('\n');
-  return `${header('Gallery')}
+  return `${header(msg.gallery)}
 <main class="gallery" id="main">
   <div class="intro">
     <h1>Vibration Lab</h1>

@@ -105,12 +105,12 @@ describe('uMax, the exact peak of |u| over all t ≥ 0', () => {
     }
   });
 
-  it('odd inputs stay finite and fast: ζ = 0, 1, 100, td far beyond tEnd, td/Tn = 1e5', () => {
+  it('odd inputs stay finite and cheap: ζ = 0, 1, 100, td far beyond tEnd, td/Tn = 1e5', () => {
     for (const shape of PULSE_SHAPES) {
       for (const [wn, zeta, td] of [[6.3, 0, 1000], [6.3, 1, 1000], [6.3, 100, 2], [1e3, 0.001, 1000], [1e3, 0, 600]]) {
-        const t0 = performance.now();
         const p = pulsePeak(shape, wn, zeta, td);
-        expect(performance.now() - t0).toBeLessThan(2000);
+        // Cost is counted in closed-form evaluations, not timed: the same on every machine.
+        expect(p.evaluations).toBeLessThan(200_000);
         expect(p.exact).toBe(true);
         expect(Number.isFinite(p.uMax) && p.uMax >= 0 && p.uMax <= 2 + 1e-12).toBe(true);
       }
@@ -139,17 +139,12 @@ describe('shockSpectrum(shape, zeta, ratios)', () => {
     expect(Math.abs(shockSpectrum('triangular', 0, [rho])[0] / (TWO_PI * rho * 0.5) - 1)).toBeLessThan(1e-6);
   });
 
-  it('is cheap: 150 points take a few hundred closed-form evaluations each and a few ms', () => {
+  it('is cheap: 150 points take a few hundred closed-form evaluations each (timing is the benchmark\'s job)', () => {
     for (const shape of PULSE_SHAPES) {
       for (const zeta of [0, 0.05, 0.2, 1]) {
         let evals = 0;
         for (const rho of ratios) evals += pulsePeak(shape, TWO_PI, zeta, rho).evaluations;
         expect(evals / ratios.length, `${shape} ζ=${zeta}`).toBeLessThan(400);
-        shockSpectrum(shape, zeta, ratios); // warm up
-        const t0 = performance.now();
-        shockSpectrum(shape, zeta, ratios);
-        // A generous bound for a shared test machine; typically 0.1–3 ms.
-        expect(performance.now() - t0).toBeLessThan(50);
       }
     }
   });

@@ -3,13 +3,14 @@
  * Results — each filling the frame, so nothing is clipped and the frame itself never scrolls. A region that is
  * taller than the frame (a long parameter list) scrolls inside its own tab panel.
  */
+import { msg } from '../i18n/messages.ts';
 import { h } from '../ui/dom.ts';
 
 const TABS = [
-  ['animation', 'Animation'],
-  ['plots', 'Plots'],
-  ['parameters', 'Parameters'],
-  ['results', 'Results'],
+  ['animation', msg.tabs.animation],
+  ['plots', msg.tabs.plots],
+  ['parameters', msg.tabs.parameters],
+  ['results', msg.tabs.results],
 ] as const;
 
 export const COMPACT_QUERY = '(max-width: 699px), (max-height: 559px)';
@@ -19,7 +20,7 @@ export function installCompactLayout(embed: boolean, onChange: () => void): void
   const root = document.documentElement;
   const main = document.getElementById('main');
   if (!main) return;
-  const bar = h('div', { class: 'compact-tabs', role: 'tablist', 'aria-label': 'Views' });
+  const bar = h('div', { class: 'compact-tabs', role: 'tablist', 'aria-label': msg.views });
   const buttons = TABS.map(([id, label]) => {
     const b = h('button', { type: 'button', role: 'tab', class: 'compact-tab', id: `tab-${id}`, 'data-tab': id, 'aria-selected': 'false' }, label);
     b.addEventListener('click', () => select(id));

@@ -1,4 +1,5 @@
 /** The "Display" dialog: theme and display units. Neither changes a parameter key or value. */
+import { msg } from '../i18n/messages.ts';
 import { h, uid } from '../ui/dom.ts';
 import { dialog } from '../ui/dialog.ts';
 import { THEMES, THEME_LABELS, type Theme } from './theme.ts';
@@ -23,15 +24,15 @@ function choice<T extends string>(legend: string, name: string, options: readonl
 }
 
 export function displayDialog(get: () => DisplaySettings, set: (s: DisplaySettings) => void): { open(): void } {
-  const dlg = dialog('Display', 'dialog-display');
+  const dlg = dialog(msg.display, 'dialog-display');
   const render = (): void => {
     const s = get();
     dlg.body.replaceChildren(
-      choice('Theme', 'theme', THEMES.map((t) => [t, THEME_LABELS[t]] as [Theme, string]), s.theme, (theme) => set({ ...get(), theme })),
-      choice('Angles', 'angle', [['rad', 'radians'], ['deg', 'degrees']], s.units.angle, (angle) => set({ ...get(), units: { ...get().units, angle } })),
-      choice('Frequencies', 'freq', [['rad/s', 'rad/s'], ['Hz', 'Hz']], s.units.freq, (freq) => set({ ...get(), units: { ...get().units, freq } })),
-      choice('Damping', 'damping', [['ratio', 'ratio ζ'], ['percent', '% of critical']], s.units.damping, (damping) => set({ ...get(), units: { ...get().units, damping } })),
-      h('p', { class: 'dialog-note' }, 'These change only how values are shown; links, the command line and exported files always use SI units (radians, rad/s, ζ as a fraction).'),
+      choice(msg.theme, 'theme', THEMES.map((t) => [t, THEME_LABELS[t]] as [Theme, string]), s.theme, (theme) => set({ ...get(), theme })),
+      choice(msg.angles, 'angle', [['rad', msg.radians], ['deg', msg.degrees]], s.units.angle, (angle) => set({ ...get(), units: { ...get().units, angle } })),
+      choice(msg.frequencies, 'freq', [['rad/s', 'rad/s'], ['Hz', 'Hz']], s.units.freq, (freq) => set({ ...get(), units: { ...get().units, freq } })),
+      choice(msg.damping, 'damping', [['ratio', msg.dampingRatio], ['percent', msg.percentCritical]], s.units.damping, (damping) => set({ ...get(), units: { ...get().units, damping } })),
+      h('p', { class: 'dialog-note' }, msg.unitsNote),
     );
   };
   return { open() { render(); dlg.open(); } };

@@ -1,4 +1,5 @@
 /** The "Embed" dialog: a copyable iframe snippet with the current parameters, hidden controls and locks. */
+import { msg } from '../i18n/messages.ts';
 import { h, uid } from '../ui/dom.ts';
 import { dialog } from '../ui/dialog.ts';
 import { symbolText } from '../ui/symbol.ts';
@@ -6,10 +7,10 @@ import { copyText, embedSnippet, type EmbedOptions } from './share-link.ts';
 import type { ShellContext } from './context.ts';
 
 export function embedDialog(ctx: ShellContext): { open(): void } {
-  const dlg = dialog('Embed this demo', 'dialog-embed');
+  const dlg = dialog(msg.embedTitle, 'dialog-embed');
   const opts: EmbedOptions = { width: 960, height: 720, hideControls: false, lock: [] };
-  const code = h('textarea', { class: 'snippet', readonly: true, rows: 4, 'aria-label': 'Embed code', 'data-field': 'snippet' });
-  const msg = h('p', { class: 'dialog-msg', role: 'status' });
+  const code = h('textarea', { class: 'snippet', readonly: true, rows: 4, 'aria-label': msg.embedCode, 'data-field': 'snippet' });
+  const note = h('p', { class: 'dialog-msg', role: 'status' });
   const render = (): void => { code.value = embedSnippet(ctx.model, ctx.page(), opts); };
   const sizeInput = (label: string, key: 'width' | 'height'): HTMLElement => {
     const id = uid(`embed-${key}`);
@@ -20,7 +21,7 @@ export function embedDialog(ctx: ShellContext): { open(): void } {
   const hideId = uid('embed-hide');
   const hide = h('input', { type: 'checkbox', id: hideId, 'data-field': 'hide-controls' });
   hide.addEventListener('change', () => { opts.hideControls = hide.checked; render(); });
-  const locks = h('fieldset', { class: 'locks' }, h('legend', {}, 'Lock parameters (students see them but cannot change them)'));
+  const locks = h('fieldset', { class: 'locks' }, h('legend', {}, msg.lockLegend));
   for (const d of ctx.model.params) {
     const id = uid(`lock-${d.key}`);
     const cb = h('input', { type: 'checkbox', id, 'data-lock': d.key });
@@ -30,19 +31,19 @@ export function embedDialog(ctx: ShellContext): { open(): void } {
     });
     locks.append(h('label', { for: id, class: 'lock-item' }, cb, ` ${d.label}${d.kind === 'number' ? ` (${symbolText(d.symbol)})` : ''}`));
   }
-  const copy = h('button', { type: 'button', class: 'btn btn-primary', 'data-action': 'copy-snippet' }, 'Copy embed code');
+  const copy = h('button', { type: 'button', class: 'btn btn-primary', 'data-action': 'copy-snippet' }, msg.copyEmbed);
   copy.addEventListener('click', async () => {
     const ok = await copyText(code.value, code);
-    msg.textContent = ok ? 'Embed code copied.' : 'Select the code above and press Ctrl+C (⌘C) to copy it.';
+    note.textContent = ok ? msg.embedCopied : msg.copyByHand;
   });
   const local = location.protocol === 'file:'
-    ? h('p', { class: 'dialog-note' }, 'This page was opened from a folder on your computer: to embed it in a course page, put the folder on a web server (or your LMS file area) and copy the code from there.')
+    ? h('p', { class: 'dialog-note' }, msg.embedFromDisk)
     : null;
   dlg.body.append(
-    h('p', {}, 'Paste this into your course page (Canvas, Moodle, …) in HTML mode. It uses only the attributes LMS editors keep, and starts with the parameters you have set now.'),
+    h('p', {}, msg.embedIntro),
     local ?? '',
-    h('div', { class: 'inline-fields' }, sizeInput('Width', 'width'), sizeInput('Height', 'height')),
-    h('label', { for: hideId, class: 'lock-item' }, hide, ' Hide the parameter controls'),
-    locks, code, h('div', { class: 'dialog-actions' }, copy), msg);
-  return { open() { render(); msg.textContent = ''; dlg.open(); } };
+    h('div', { class: 'inline-fields' }, sizeInput(msg.width, 'width'), sizeInput(msg.height, 'height')),
+    h('label', { for: hideId, class: 'lock-item' }, hide, ` ${msg.hideControls}`),
+    locks, code, h('div', { class: 'dialog-actions' }, copy), note);
+  return { open() { render(); note.textContent = ''; dlg.open(); } };
 }

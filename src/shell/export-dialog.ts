@@ -1,4 +1,5 @@
 /** The "Export" dialog: CSV of the time series, SVG and PNG of the scene and of each plot, all offline. */
+import { msg } from '../i18n/messages.ts';
 import { h } from '../ui/dom.ts';
 import { dialog } from '../ui/dialog.ts';
 import { exportCsv } from '../core/export-csv.ts';
@@ -12,24 +13,24 @@ function csvStep(tEnd: number): number {
 }
 
 export function exportDialog(ctx: ShellContext): { open(): void } {
-  const dlg = dialog('Export', 'dialog-export');
-  const msg = h('p', { class: 'dialog-msg', role: 'status' });
+  const dlg = dialog(msg.exportTitle, 'dialog-export');
+  const note = h('p', { class: 'dialog-msg', role: 'status' });
   const base = (): string => `vibration-lab-${ctx.model.id}`;
   const targets = (): { name: string; label: string; svg: SVGSVGElement }[] => [
-    { name: 'scene', label: 'Drawing', svg: ctx.stage.svg },
+    { name: 'scene', label: msg.drawing, svg: ctx.stage.svg },
     ...ctx.plots.map((p) => ({ name: p.id, label: p.root.querySelector('.plot-title')?.textContent ?? p.id, svg: p.root.querySelector('svg')! })),
   ];
   const list = h('ul', { class: 'export-list' });
   const build = (): void => {
     list.replaceChildren();
     if (ctx.model.kind === 'time' || ctx.traj().channels.length) {
-      const b = h('button', { type: 'button', class: 'btn', 'data-export': 'csv' }, 'Time series (CSV)');
+      const b = h('button', { type: 'button', class: 'btn', 'data-export': 'csv' }, msg.csv);
       b.addEventListener('click', () => {
         const tr = ctx.traj();
         const dt = csvStep(tr.tEnd);
         const s = sampleGrid(tr, dt);
         download(new Blob([exportCsv(ctx.model, ctx.params(), s.t, s.series)], { type: 'text/csv' }), `${base()}.csv`);
-        msg.textContent = `Saved ${s.t.length} rows every ${dt} s.`;
+        note.textContent = msg.savedRows(s.t.length, dt);
       });
       list.append(h('li', {}, b));
     }
@@ -38,21 +39,21 @@ export function exportDialog(ctx: ShellContext): { open(): void } {
       const pngB = h('button', { type: 'button', class: 'btn', 'data-export': `png-${tg.name}` }, 'PNG');
       svgB.addEventListener('click', () => {
         download(new Blob([standaloneSvg(tg.svg)], { type: 'image/svg+xml' }), `${base()}-${tg.name}.svg`);
-        msg.textContent = `Saved ${tg.label} as SVG.`;
+        note.textContent = msg.savedAs(tg.label, 'SVG');
       });
       pngB.addEventListener('click', async () => {
         const box = tg.svg.viewBox.baseVal;
         try {
           const png = await svgToPng(standaloneSvg(tg.svg), box.width || tg.svg.clientWidth, box.height || tg.svg.clientHeight);
           download(png, `${base()}-${tg.name}.png`);
-          msg.textContent = `Saved ${tg.label} as PNG.`;
+          note.textContent = msg.savedAs(tg.label, 'PNG');
         } catch (e) {
-          msg.textContent = `PNG failed: ${e instanceof Error ? e.message : String(e)}`;
+          note.textContent = msg.pngFailed(e instanceof Error ? e.message : String(e));
         }
       });
       list.append(h('li', {}, h('span', { class: 'export-label' }, tg.label), svgB, pngB));
     }
   };
-  dlg.body.append(h('p', {}, 'Files are made in your browser; nothing is uploaded.'), list, msg);
-  return { open() { build(); msg.textContent = ''; dlg.open(); } };
+  dlg.body.append(h('p', {}, msg.exportNote), list, note);
+  return { open() { build(); note.textContent = ''; dlg.open(); } };
 }

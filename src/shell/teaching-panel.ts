@@ -1,4 +1,5 @@
 /** "Try this" prompts (predict, then check) with buttons that set their parameters, and the instructor note. */
+import { msg } from '../i18n/messages.ts';
 import type { DemoModel } from '../core/demo-model.ts';
 import type { Params } from '../core/param.ts';
 import { h } from '../ui/dom.ts';
@@ -8,17 +9,17 @@ export function teachingPanel(container: HTMLElement, model: DemoModel, setParam
   if (tries.length) {
     const list = h('ol', { class: 'try-list' });
     tries.forEach((tt, i) => {
-      const b = h('button', { type: 'button', class: 'btn btn-try', 'data-try': String(i) }, 'Set it up');
+      const b = h('button', { type: 'button', class: 'btn btn-try', 'data-try': String(i) }, msg.setItUp);
       b.addEventListener('click', () => setParams({ ...tt.params }));
       list.append(h('li', {}, h('p', {}, tt.text), b));
     });
-    container.append(h('section', { class: 'try-this', 'aria-labelledby': 'try-h' }, h('h2', { id: 'try-h' }, 'Try this'), list));
+    container.append(h('section', { class: 'try-this', 'aria-labelledby': 'try-h' }, h('h2', { id: 'try-h' }, msg.tryThis), list));
   }
   if (instructorHtml) {
     // The instructor note is our own build-time HTML (a <template> in the page), cloned, never parsed from input.
     const tpl = document.getElementById('instructor-note') as HTMLTemplateElement | null;
     if (tpl) {
-      const d = h('details', { class: 'instructor' }, h('summary', {}, 'For instructors'));
+      const d = h('details', { class: 'instructor' }, h('summary', {}, msg.forInstructors));
       d.append(tpl.content.cloneNode(true));
       container.append(d);
     }

@@ -1,13 +1,10 @@
 /** Themes: auto (follows prefers-color-scheme), light, dark, projector (high contrast, thick lines, large text). */
+import { msg } from '../i18n/messages.ts';
+
 export const THEMES = ['auto', 'light', 'dark', 'projector'] as const;
 export type Theme = (typeof THEMES)[number];
 
-export const THEME_LABELS: Record<Theme, string> = {
-  auto: 'Automatic (system)',
-  light: 'Light',
-  dark: 'Dark',
-  projector: 'Projector (high contrast)',
-};
+export const THEME_LABELS: Record<Theme, string> = msg.themes;
 
 export function themeOf(v: string | undefined): Theme {
   return (THEMES as readonly string[]).includes(v ?? '') ? (v as Theme) : 'auto';

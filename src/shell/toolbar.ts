@@ -1,5 +1,6 @@
 /** The demo's toolbar: copy link, embed, export, display settings, fullscreen (or a new tab when not allowed). */
 import { h } from '../ui/dom.ts';
+import { msg } from '../i18n/messages.ts';
 import { copyText, pageUrl } from './share-link.ts';
 import { embedDialog } from './embed-dialog.ts';
 import { exportDialog } from './export-dialog.ts';
@@ -14,12 +15,12 @@ export function toolbar(container: HTMLElement, ctx: ShellContext, openDisplay: 
   const hidden = h('input', { type: 'text', class: 'visually-hidden', 'aria-hidden': 'true', tabindex: -1, readonly: true });
   const embed = embedDialog(ctx);
   const exp = exportDialog(ctx);
-  const copy = btn('Copy link', 'copy-link', async () => {
+  const copy = btn(msg.copyLink, 'copy-link', async () => {
     const url = pageUrl(ctx.model, { ...ctx.page(), t: ctx.playing() ? null : ctx.t(), embed: false });
     const ok = await copyText(url, hidden);
-    ctx.status(ok ? 'Link copied: it opens this demo with these parameters.' : `Copy this link: ${url}`);
+    ctx.status(ok ? msg.linkCopied : msg.copyThisLink(url));
   });
-  const full = btn('Fullscreen', 'fullscreen', () => {
+  const full = btn(msg.fullscreen, 'fullscreen', () => {
     if (document.fullscreenElement) { void document.exitFullscreen(); return; }
     const target = document.getElementById('main') ?? document.documentElement;
     if (document.fullscreenEnabled && target.requestFullscreen) {
@@ -28,15 +29,15 @@ export function toolbar(container: HTMLElement, ctx: ShellContext, openDisplay: 
   });
   const openTab = (): void => {
     const url = pageUrl(ctx.model, { ...ctx.page(), embed: false, t: null });
-    const a = h('a', { href: url, target: '_blank', rel: 'noopener', class: 'btn', 'data-action': 'open-tab' }, 'Open in a new tab');
-    ctx.status('Fullscreen is not allowed here.');
+    const a = h('a', { href: url, target: '_blank', rel: 'noopener', class: 'btn', 'data-action': 'open-tab' }, msg.openTab);
+    ctx.status(msg.noFullscreen);
     full.replaceWith(a);
     a.focus();
   };
-  container.append(copy, btn('Embed', 'embed', () => embed.open()), btn('Export', 'export', () => exp.open()), btn('Display', 'display', openDisplay), full, hidden);
+  container.append(copy, btn(msg.embed, 'embed', () => embed.open()), btn(msg.export, 'export', () => exp.open()), btn(msg.display, 'display', openDisplay), full, hidden);
   // Inside an iframe without allow="fullscreen", offer a new tab from the start.
   if (!document.fullscreenEnabled) {
     const url = pageUrl(ctx.model, { ...ctx.page(), embed: false, t: null });
-    full.replaceWith(h('a', { href: url, target: '_blank', rel: 'noopener', class: 'btn', 'data-action': 'open-tab' }, 'Open in a new tab'));
+    full.replaceWith(h('a', { href: url, target: '_blank', rel: 'noopener', class: 'btn', 'data-action': 'open-tab' }, msg.openTab));
   }
 }

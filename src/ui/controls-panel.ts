@@ -1,4 +1,5 @@
 /** The parameter panel: presets, then one control per descriptor, generated from the demo's parameters. */
+import { msg } from '../i18n/messages.ts';
 import type { ParamDesc, Params } from '../core/param.ts';
 import type { Preset } from '../core/demo-model.ts';
 import { h, uid } from './dom.ts';
@@ -26,7 +27,7 @@ export function controlsPanel(
   const children: HTMLElement[] = [];
   if (presets.length) {
     const id = uid('presets');
-    const row = h('div', { class: 'presets', role: 'group', 'aria-labelledby': id }, h('span', { id, class: 'presets-label' }, 'Presets'));
+    const row = h('div', { class: 'presets', role: 'group', 'aria-labelledby': id }, h('span', { id, class: 'presets-label' }, msg.presets));
     for (const p of presets) {
       const b = h('button', { type: 'button', class: 'btn btn-preset', 'data-preset': p.id, title: p.description }, p.label);
       b.addEventListener('click', () => onPreset(p));
@@ -34,7 +35,7 @@ export function controlsPanel(
     }
     children.push(row);
   }
-  const reset = h('button', { type: 'button', class: 'btn btn-reset', 'data-action': 'reset-params' }, 'Reset parameters');
+  const reset = h('button', { type: 'button', class: 'btn btn-reset', 'data-action': 'reset-params' }, msg.resetParams);
   reset.addEventListener('click', onReset);
   const el = h('div', { class: 'controls-panel' }, ...children, ...controls.map((c) => c.el), reset);
   return {

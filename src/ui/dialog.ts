@@ -1,4 +1,5 @@
 /** A modal dialog (native <dialog>): a title, a body and a Close button; Escape closes it. */
+import { msg } from '../i18n/messages.ts';
 import { h, uid } from './dom.ts';
 
 export interface Dialog {
@@ -11,7 +12,7 @@ export interface Dialog {
 export function dialog(title: string, cls = ''): Dialog {
   const id = uid('dlg');
   const body = h('div', { class: 'dialog-body' });
-  const close = h('button', { type: 'button', class: 'btn dialog-close', 'data-action': 'close-dialog' }, 'Close');
+  const close = h('button', { type: 'button', class: 'btn dialog-close', 'data-action': 'close-dialog' }, msg.close);
   const el = h('dialog', { class: `dialog ${cls}`, 'aria-labelledby': id },
     h('div', { class: 'dialog-head' }, h('h2', { id }, title), close),
     body);

@@ -2,6 +2,7 @@
  * A labelled slider with units plus typed entry. The slider covers the teaching range; typed values anywhere
  * in the valid range are taken (even beyond the slider); others get a visible message and are not taken.
  */
+import { msg } from '../i18n/messages.ts';
 import { checkValue, describeRange, parseNumber, type NumberParam } from '../core/param.ts';
 import { formatInput, formatValue } from '../core/format.ts';
 import { h, uid } from './dom.ts';
@@ -28,16 +29,16 @@ export function numberControl(d: NumberParam, onChange: (v: number) => void, du:
   });
   const text = h('input', {
     type: 'text', inputmode: 'decimal', class: 'num', 'data-key': d.key, spellcheck: 'false', autocomplete: 'off',
-    'aria-label': `${d.label} (${symbolText(d.symbol)}) value${uv.unit ? ` in ${uv.unit}` : ''}`, size: 8,
+    'aria-label': msg.valueIn(d.label, symbolText(d.symbol), uv.unit), size: 8,
   });
-  const msg = h('p', { class: 'control-msg', id: `${id}-msg`, 'aria-live': 'polite' });
+  const note = h('p', { class: 'control-msg', id: `${id}-msg`, 'aria-live': 'polite' });
   const el = h('div', { class: 'control control-number', 'data-param': d.key },
     h('label', { for: id, class: 'control-label' },
       h('span', { class: 'label-text' }, d.label), ' ',
       symbolEl(d.symbol),
       uv.unit ? h('span', { class: 'unit' }, ` [${uv.unit}]`) : null),
     h('div', { class: 'control-row' }, range, text),
-    msg);
+    note);
   if (d.help) el.title = d.help;
   let current = d.default;
   const show = (v: number): void => {
@@ -49,7 +50,7 @@ export function numberControl(d: NumberParam, onChange: (v: number) => void, du:
   };
   range.addEventListener('input', () => {
     const v = sc.fromPos(Number(range.value));
-    msg.textContent = '';
+    note.textContent = '';
     text.value = shown(v);
     current = v;
     show(v);
@@ -59,12 +60,12 @@ export function numberControl(d: NumberParam, onChange: (v: number) => void, du:
     const typed = parseNumber(text.value);
     const c = checkValue(d, typed === null ? text.value : typed / uv.factor);
     if (!c.ok) {
-      msg.textContent = `${symbolText(d.symbol) || d.key} must be ${describeRange(d)}; kept ${formatValue(current * uv.factor)}${unit}.`;
+      note.textContent = msg.keptValue(symbolText(d.symbol) || d.key, describeRange(d), `${formatValue(current * uv.factor)}${unit}`);
       el.classList.add('invalid');
       text.setAttribute('aria-invalid', 'true');
       return;
     }
-    msg.textContent = '';
+    note.textContent = '';
     el.classList.remove('invalid');
     text.removeAttribute('aria-invalid');
     current = c.value as number;
@@ -74,7 +75,7 @@ export function numberControl(d: NumberParam, onChange: (v: number) => void, du:
   text.addEventListener('change', commit);
   text.addEventListener('keydown', (e) => {
     if (e.key === 'Enter') { e.preventDefault(); commit(); }
-    if (e.key === 'Escape') { text.value = shown(current); msg.textContent = ''; el.classList.remove('invalid'); }
+    if (e.key === 'Escape') { text.value = shown(current); note.textContent = ''; el.classList.remove('invalid'); }
   });
   text.addEventListener('blur', () => { if (!el.classList.contains('invalid')) text.value = shown(current); });
   show(current);
@@ -84,7 +85,7 @@ export function numberControl(d: NumberParam, onChange: (v: number) => void, du:
     set(v) {
       if (typeof v !== 'number') return;
       current = v;
-      msg.textContent = '';
+      note.textContent = '';
       el.classList.remove('invalid');
       text.value = shown(v);
       show(v);

@@ -1,4 +1,5 @@
 /** The time controls: play/pause, step, speed (0.25×–4×), loop, and a draggable time slider with a readout. */
+import { msg } from '../i18n/messages.ts';
 import { formatValue } from '../core/format.ts';
 import { h, uid } from './dom.ts';
 import { icon } from './icons.ts';
@@ -25,17 +26,17 @@ const SCRUB_STEPS = 2000;
 
 export function transport(handlers: TransportHandlers): Transport {
   const id = uid('time');
-  const play = h('button', { type: 'button', class: 'btn btn-play', 'aria-label': 'Play', 'data-action': 'play' }, icon('play'));
-  const back = h('button', { type: 'button', class: 'btn', 'aria-label': 'Step back', 'data-action': 'step-back' }, icon('back'));
-  const fwd = h('button', { type: 'button', class: 'btn', 'aria-label': 'Step forward', 'data-action': 'step-forward' }, icon('forward'));
-  const reset = h('button', { type: 'button', class: 'btn', 'aria-label': 'Back to t = 0', 'data-action': 'reset' }, icon('reset'));
-  const speed = h('select', { class: 'speed', 'aria-label': 'Playback speed', 'data-action': 'speed' });
+  const play = h('button', { type: 'button', class: 'btn btn-play', 'aria-label': msg.play, 'data-action': 'play' }, icon('play'));
+  const back = h('button', { type: 'button', class: 'btn', 'aria-label': msg.stepBack, 'data-action': 'step-back' }, icon('back'));
+  const fwd = h('button', { type: 'button', class: 'btn', 'aria-label': msg.stepForward, 'data-action': 'step-forward' }, icon('forward'));
+  const reset = h('button', { type: 'button', class: 'btn', 'aria-label': msg.backToZero, 'data-action': 'reset' }, icon('reset'));
+  const speed = h('select', { class: 'speed', 'aria-label': msg.speed, 'data-action': 'speed' });
   for (const s of SPEEDS) speed.append(h('option', { value: String(s) }, `${s}×`));
   speed.value = '1';
   const loopId = uid('loop');
   const loop = h('input', { type: 'checkbox', id: loopId, 'data-action': 'loop' });
   loop.checked = true;
-  const scrub = h('input', { type: 'range', id, min: 0, max: SCRUB_STEPS, step: 1, value: 0, class: 'scrubber', 'aria-label': 'Time', 'data-action': 'scrub' });
+  const scrub = h('input', { type: 'range', id, min: 0, max: SCRUB_STEPS, step: 1, value: 0, class: 'scrubber', 'aria-label': msg.time, 'data-action': 'scrub' });
   const readout = h('output', { class: 'time-readout', for: id, 'aria-live': 'off' }, 't = 0 s');
   let tEnd = 1;
   play.addEventListener('click', () => handlers.togglePlay());
@@ -45,21 +46,21 @@ export function transport(handlers: TransportHandlers): Transport {
   speed.addEventListener('change', () => handlers.setSpeed(Number(speed.value)));
   loop.addEventListener('change', () => handlers.setLoop(loop.checked));
   scrub.addEventListener('input', () => handlers.seek((Number(scrub.value) / SCRUB_STEPS) * tEnd));
-  const el = h('div', { class: 'transport-bar', role: 'group', 'aria-label': 'Time controls' },
+  const el = h('div', { class: 'transport-bar', role: 'group', 'aria-label': msg.timeControls },
     h('div', { class: 'transport-buttons' }, reset, back, play, fwd),
     h('div', { class: 'transport-scrub' }, scrub, readout),
     h('div', { class: 'transport-options' },
       speed,
-      h('label', { for: loopId, class: 'loop-label' }, loop, ' Loop')));
+      h('label', { for: loopId, class: 'loop-label' }, loop, ` ${msg.loop}`)));
   return {
     el,
     show(t, end, playing) {
       tEnd = end;
       scrub.value = String(Math.round((t / (end || 1)) * SCRUB_STEPS));
-      scrub.setAttribute('aria-valuetext', `${formatValue(t, 3)} s of ${formatValue(end, 3)} s`);
+      scrub.setAttribute('aria-valuetext', msg.timeOf(formatValue(t, 3), formatValue(end, 3)));
       readout.textContent = `t = ${t.toFixed(t < 10 ? 2 : 1)} s`;
       if (play.dataset.state !== String(playing)) { play.replaceChildren(icon(playing ? 'pause' : 'play')); play.dataset.state = String(playing); }
-      play.setAttribute('aria-label', playing ? 'Pause' : 'Play');
+      play.setAttribute('aria-label', playing ? msg.pause : msg.play);
       play.setAttribute('aria-pressed', String(playing));
     },
     setRange(end) { tEnd = end; },
