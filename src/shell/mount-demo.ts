@@ -82,6 +82,8 @@ export function mountDemo(view: DemoView): DemoHandle {
   const panels = buildPanels(view.panels ?? [], need('plots'), readoutsBox, {
     setParams: (p) => setParams({ ...page.params, ...p }),
     params: () => ({ ...page.params }),
+    setTime: (nt) => ctx.setTime(nt),
+    play: (on) => ctx.play(on),
   });
   const describe = liveDescription(need('scene-description'));
 

@@ -11,6 +11,10 @@ export interface PanelApi {
   setParams(p: Params): string[];
   /** The current parameters. */
   params(): Params;
+  /** Move the scrubber (pauses). */
+  setTime(t: number): void;
+  /** Start or stop the animation. */
+  play(on: boolean): void;
 }
 
 export interface PanelInstance {
