@@ -3,7 +3,7 @@ import type { DemoText } from '../../core/demo-text.ts';
 
 export const freeText: DemoText = {
   summary: 'A mass on a spring and dashpot, released from an initial displacement and velocity.',
-  topics: ['natural frequency', 'damping ratio', 'under-, critically and overdamped motion', 'phase portrait'],
+  topics: ['natural frequency', 'damping ratio', 'damping regimes', 'phase portrait'],
   category: 'sdof',
   equations: [
     String.raw`m\ddot x + c\,\dot x + k\,x = 0`,
