@@ -9,6 +9,10 @@ import type { Page } from '@playwright/test';
 
 const TAGS = ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa', 'wcag22aa'];
 
+// Accessibility does not depend on how the page was reached: run these over http only (the functional specs run
+// both ways), which keeps CI within its time.
+test.beforeEach(({ baseURL }) => { test.skip(!baseURL?.startsWith('http'), 'accessibility checks run over http'); });
+
 async function axe(page: Page, what: string): Promise<void> {
   const r = await new AxeBuilder({ page }).withTags(TAGS).analyze();
   const v = r.violations.map((x) => `${what}: ${x.id} (${x.impact}) ${x.nodes.slice(0, 3).map((n) => n.target.join(' ')).join(' | ')}`);

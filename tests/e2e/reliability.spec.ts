@@ -18,8 +18,9 @@ const HOSTILE = [
 ];
 
 for (const [i, id] of demoPages.entries()) {
-  test(`${id}: fuzz (seed ${BASE_SEED + i}) — no errors, no NaN on screen, heap bounded`, async ({ page, log }) => {
+  test(`${id}: fuzz (seed ${BASE_SEED + i}) — no errors, no NaN on screen, heap bounded`, async ({ page, log, baseURL }) => {
     void log;
+    test.skip(!baseURL?.startsWith('http'), 'the fuzzer runs over http (the same page code as from disk)');
     test.setTimeout(FUZZ_MS + 60_000);
     await page.goto(`${id}.html?t=0.3`);
     await page.waitForFunction(() => window.vibrationLab !== undefined);
