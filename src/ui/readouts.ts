@@ -41,6 +41,7 @@ function show(v: DerivedValue | undefined, unit: string, factor: number): string
   if (typeof v === 'number') return Number.isFinite(v) ? `${formatValue(v * factor)}${u}` : '—';
   if (typeof v === 'string') return v;
   if (typeof v === 'boolean') return v ? 'yes' : 'no';
+  if (Array.isArray(v) && v.length === 0) return 'none';
   if (Array.isArray(v) && v.every((x) => typeof x === 'number')) return `${(v as number[]).map((x) => formatValue(x * factor)).join(', ')}${u}`;
   return '';
 }

@@ -58,7 +58,7 @@ export function transport(handlers: TransportHandlers): Transport {
       tEnd = end;
       scrub.value = String(Math.round((t / (end || 1)) * SCRUB_STEPS));
       scrub.setAttribute('aria-valuetext', msg.timeOf(formatValue(t, 3), formatValue(end, 3)));
-      readout.textContent = `t = ${t.toFixed(t < 10 ? 2 : 1)} s`;
+      readout.textContent = `t = ${formatTime(t, end)}`;
       if (play.dataset.state !== String(playing)) { play.replaceChildren(icon(playing ? 'pause' : 'play')); play.dataset.state = String(playing); }
       play.setAttribute('aria-label', playing ? msg.pause : msg.play);
       play.setAttribute('aria-pressed', String(playing));
@@ -67,4 +67,10 @@ export function transport(handlers: TransportHandlers): Transport {
     setSpeed(s) { speed.value = String(s); },
     setLoop(on) { loop.checked = on; },
   };
+}
+
+/** The scrubber time with the digits its duration needs: "1.23 s", "45.6 s", "1.21 ms" for a beam's period. */
+export function formatTime(t: number, end: number): string {
+  if (end < 0.1) return `${(t * 1000).toFixed(end < 0.01 ? 3 : 2)} ms`;
+  return `${t.toFixed(t < 10 ? 2 : 1)} s`;
 }
