@@ -160,6 +160,19 @@ test.describe('phone', () => {
       expect(await slider.inputValue()).not.toBe(before);
       await page.locator('[data-action="play"]').tap();
       expect(await page.evaluate(() => window.vibrationLab!.state().playing)).toBe(true);
+      // A touch drag along the time scrubber moves t.
+      await page.locator('[data-action="play"]').tap();
+      const scrub = page.locator('input.scrubber');
+      await scrub.scrollIntoViewIfNeeded();
+      const sb = (await scrub.boundingBox())!;
+      const t0 = await page.evaluate(() => window.vibrationLab!.state().t);
+      const cdp = await page.context().newCDPSession(page);
+      const y = sb.y + sb.height / 2;
+      await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x: sb.x + 4, y }] });
+      for (let i = 1; i <= 8; i++) await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x: sb.x + 4 + (sb.width * 0.7 * i) / 8, y }] });
+      await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+      const t1 = await page.evaluate(() => window.vibrationLab!.state().t);
+      expect(t1).not.toBe(t0);
     });
   }
 });
