@@ -10,6 +10,7 @@ import {
   staticTireDeflection, type QuarterCarParams,
 } from '../../models/quarter-car.ts';
 import { makeRoad, ROAD_KINDS, type RoadKind, type RoadParams } from '../../models/road-profile.ts';
+import { quarterCarText } from './text.ts';
 
 type Read = QuarterCarParams & RoadParams & { tEnd: number };
 
@@ -61,6 +62,7 @@ export const quarterCar: DemoModel = {
   id: 'quarter-car',
   title: 'Quarter-car suspension',
   kind: 'time',
+  text: quarterCarText,
   params: [
     num('mBody', 'Sprung mass', 'm_b', 'kg', [200, 3000], 2000, '(0, 1e6]', { step: 10 }),
     num('mWheel', 'Unsprung mass', 'm_w', 'kg', [20, 500], 250, '(0, 1e6]', { step: 1 }),
