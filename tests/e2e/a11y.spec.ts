@@ -35,6 +35,7 @@ test('gallery: axe in every theme', async ({ page, log }) => {
 for (const id of demoPages) {
   test(`${id}: axe in every theme, paused and playing, with each dialog open`, async ({ page, log }) => {
     void log;
+    test.setTimeout(120_000); // eight full axe runs
     await openDemo(page, id, 't=0.4');
     for (const theme of ['light', 'dark', 'projector']) {
       await setTheme(page, theme);
