@@ -23,12 +23,14 @@ export function phasePlot(container: HTMLElement, spec: PhasePlotSpec): PlotView
       last = data;
       const xs = data.sampled.values[spec.x.channel];
       const ys = data.sampled.values[spec.y.channel];
-      const extra = spec.extra?.(data.params) ?? [];
       const ux = unitView(spec.x.channel, spec.x.unit, data.units ?? SI_UNITS), uy = unitView(spec.y.channel, spec.y.unit, data.units ?? SI_UNITS);
       fx = ux.factor; fy = uy.factor;
-      const ex = extent(Array.from(xs, (v) => v * fx));
-      const ey = extent(Array.from(ys, (v) => v * fy));
+      const box = spec.minDomain?.(data.params) ?? {};
+      const ex = extent([...Array.from(xs, (v) => v * fx), ...(box.x ?? []).map((v) => v * fx)]);
+      const ey = extent([...Array.from(ys, (v) => v * fy), ...(box.y ?? []).map((v) => v * fy)]);
       f.layout(ex, ey, [], { x: ux.unit, y: uy.unit });
+      const xv = f.x.domain(), yv = f.y.domain();
+      const extra = spec.extra?.(data.params, { x: [xv[0] / fx, xv[1] / fx], y: [yv[0] / fy, yv[1] / fy] }) ?? [];
       path.setAttribute('d', linePath(xs, ys, f.x, f.y, fx, fy));
       extraG.replaceChildren();
       for (const c of extra) {

@@ -25,8 +25,13 @@ export interface PhasePlotSpec {
   title: string;
   x: AxisSpec & { channel: string };
   y: AxisSpec & { channel: string };
-  /** Extra fixed curves (e.g. the separatrix), drawn faint. */
-  extra?: (p: Params) => Curve[];
+  /**
+   * Extra fixed curves (e.g. the separatrix), drawn faint. `view` is the plotted box (SI units), so a curve
+   * can be drawn over the whole visible range.
+   */
+  extra?: (p: Params, view: { x: [number, number]; y: [number, number] }) => Curve[];
+  /** A box (SI units) the axes always include besides the trajectory, e.g. to keep the separatrix in view. */
+  minDomain?: (p: Params) => { x?: [number, number]; y?: [number, number] };
 }
 
 export interface Curve {
