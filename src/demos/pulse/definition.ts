@@ -8,6 +8,7 @@ import {
   PULSE_SHAPES, PULSE_SHAPE_LABELS, loadBreakpoints, loadSegments, segmentLoad, type PulseShape,
 } from '../../models/pulse-load.ts';
 import { pulsePeak } from '../../models/pulse-peak.ts';
+import { pulseText } from './text.ts';
 
 interface PulseInputs {
   shape: PulseShape;
@@ -30,6 +31,7 @@ export const pulse: DemoModel = {
   id: 'pulse',
   title: 'Response to a load pulse',
   kind: 'time',
+  text: pulseText,
   params: [
     words('shape', 'Load shape', PULSE_SHAPES, 'rectangular', { ...PULSE_SHAPE_LABELS }),
     num('m', 'Mass', 'm', 'kg', [1, 20], 5, '(0, 1e6]', { step: 0.1 }),
@@ -45,10 +47,10 @@ export const pulse: DemoModel = {
     { key: 'u', label: 'Normalized displacement x/(F₀/k)', symbol: 'u', unit: '' },
   ],
   derived: [
-    { key: 'wn', label: 'Natural frequency', symbol: 'ωn', unit: 'rad/s' },
-    { key: 'fn', label: 'Natural frequency', symbol: 'fn', unit: 'Hz' },
-    { key: 'Tn', label: 'Natural period', symbol: 'Tn', unit: 's' },
-    { key: 'tdOverTn', label: 'Pulse duration / natural period', symbol: 't_d/Tn', unit: '' },
+    { key: 'wn', label: 'Natural frequency', symbol: 'ω_n', unit: 'rad/s' },
+    { key: 'fn', label: 'Natural frequency', symbol: 'f_n', unit: 'Hz' },
+    { key: 'Tn', label: 'Natural period', symbol: 'T_n', unit: 's' },
+    { key: 'tdOverTn', label: 'Pulse duration / natural period', symbol: 'td/Tn', unit: '' },
     { key: 'uMax', label: 'Peak of |u| (dynamic load factor)', symbol: 'u_max', unit: '' },
   ],
   derive(p) {
