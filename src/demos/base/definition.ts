@@ -5,6 +5,7 @@ import { num } from '../../core/param-builders.ts';
 import type { Params } from '../../core/param.ts';
 import { integrate } from '../../models/integrate.ts';
 import { baseRhs, isUndampedResonance, phase, transmissibility, type BaseParams } from '../../models/base-excitation.ts';
+import { baseText } from './text.ts';
 
 function read(p: Params): BaseParams & { tEnd: number } {
   return {
@@ -17,6 +18,7 @@ export const base: DemoModel = {
   id: 'base',
   title: 'Harmonic base motion',
   kind: 'time',
+  text: baseText,
   params: [
     num('m', 'Mass', 'm', 'kg', [0.5, 10], 1, '(0, 1e6]', { step: 0.1 }),
     num('k', 'Stiffness', 'k', 'N/m', [10, 1000], 100, '(0, 1e9]', { step: 1 }),
@@ -33,7 +35,7 @@ export const base: DemoModel = {
     { key: 'w', label: 'Relative displacement x − z', symbol: 'w', unit: 'm' },
   ],
   derived: [
-    { key: 'wn', label: 'Natural frequency', symbol: 'ωn', unit: 'rad/s' },
+    { key: 'wn', label: 'Natural frequency', symbol: 'ω_n', unit: 'rad/s' },
     { key: 'Omega', label: 'Base frequency', symbol: 'Ω', unit: 'rad/s' },
     { key: 'TR', label: 'Transmissibility |X/Z|', symbol: 'TR', unit: '' },
     { key: 'phase', label: 'Phase lag of x behind z', symbol: 'φ', unit: 'rad' },

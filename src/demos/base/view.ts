@@ -1,0 +1,76 @@
+/**
+ * `base`: the wall (the base) moves with z(t) and the block follows with x(t); x and z, the stretch w = x − z,
+ * and the transmissibility and phase against r with the current r marked.
+ */
+import type { DemoView, SceneSpec } from '../../shell/demo-view.ts';
+import { label } from '../../scene/parts.ts';
+import { num } from '../../core/demo-model.ts';
+import { formatValue } from '../../core/format.ts';
+import { springDamperBlock } from '../../scene/spring-damper-block.ts';
+import { transmissibility } from '../../models/base-excitation.ts';
+import { base } from './definition.ts';
+import { baseDisplayAmplitude } from './display-amplitude.ts';
+import { phaseCurves, rRange, transmissibilityCurves } from './response-curves.ts';
+
+/** The SDOF scene with a fixed caption over the wall, so the moving wall reads as the shaken base. */
+function withBaseLabel(inner: SceneSpec): SceneSpec {
+  return {
+    ...inner,
+    build(stage) {
+      const update = inner.build(stage);
+      label(stage, 'rest-mark').set('↔ base z(t) = Z cos Ωt', 14, 24, 'start');
+      return update;
+    },
+  };
+}
+
+const R_AXIS = { label: 'Frequency ratio r = Ω/ωn (faint: ζ = 0.05 … 1)', unit: '' };
+
+export const baseView: DemoView = {
+  model: base,
+  scene: withBaseLabel(springDamperBlock({
+    label: 'A block on a spring and dashpot whose wall (the base) is shaken back and forth',
+    amplitude: baseDisplayAmplitude,
+    baseChannel: 'z',
+    showDashpot: (p) => num(p, 'zeta') > 0,
+  })),
+  plots: [
+    {
+      kind: 'time', id: 'xz', title: 'Mass and base', y: { label: 'Displacement', unit: 'm' },
+      series: [{ channel: 'x', label: 'x mass' }, { channel: 'z', label: 'z base' }],
+    },
+    {
+      kind: 'time', id: 'w', title: 'Spring stretch', y: { label: 'w = x − z', unit: 'm' },
+      series: [{ channel: 'w', label: 'w(t)' }],
+    },
+    {
+      kind: 'curve', id: 'tr', title: 'Transmissibility |X/Z|',
+      x: R_AXIS, y: { label: '|X/Z|', unit: '', scale: 'log' },
+      curves: (p) => transmissibilityCurves(rRange(num(p, 'r'))[1], num(p, 'zeta')),
+      // Undamped at r = 1 there is no steady state: TR is null and nothing is marked.
+      markers: (p, d) => {
+        const tr = d.values.TR;
+        return typeof tr === 'number' ? [{ x: num(p, 'r'), y: tr, label: `TR = ${formatValue(tr, 3)}` }] : [];
+      },
+      guides: () => [{ x: Math.SQRT2, label: '√2' }],
+      xDomain: (p) => rRange(num(p, 'r')),
+      // Log axis from strong isolation to a sharp resonance; widened to keep the marker in view.
+      yDomain: (p) => {
+        const tr = transmissibility(num(p, 'r'), num(p, 'zeta'));
+        return Number.isFinite(tr) ? [Math.min(0.03, tr / 1.5), Math.max(30, tr * 1.5)] : [0.03, 30];
+      },
+    },
+    {
+      kind: 'curve', id: 'phase', title: 'Phase lag of x behind z',
+      x: R_AXIS, y: { label: 'φ', unit: 'rad' },
+      curves: (p) => phaseCurves(rRange(num(p, 'r'))[1], num(p, 'zeta')),
+      markers: (p, d) => {
+        const ph = d.values.phase;
+        return typeof ph === 'number' ? [{ x: num(p, 'r'), y: ph }] : [];
+      },
+      guides: () => [{ x: 1, label: 'r = 1' }],
+      xDomain: (p) => rRange(num(p, 'r')),
+      yDomain: () => [0, Math.PI],
+    },
+  ],
+};
