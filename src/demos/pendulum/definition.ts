@@ -7,6 +7,7 @@ import { integrate } from '../../models/integrate.ts';
 import {
   linearPendulum, pendulumRegime, pendulumRhs, smallAnglePeriod, type PendulumParams,
 } from '../../models/pendulum.ts';
+import { pendulumText } from './text.ts';
 
 function read(p: Params): PendulumParams & { tEnd: number } {
   return { L: n(p, 'L'), g: n(p, 'g'), theta0: n(p, 'theta0'), omega0: n(p, 'omega0'), tEnd: n(p, 'tEnd') };
@@ -16,6 +17,7 @@ export const pendulum: DemoModel = {
   id: 'pendulum',
   title: 'Nonlinear pendulum',
   kind: 'time',
+  text: pendulumText,
   params: [
     num('L', 'Length', 'L', 'm', [0.5, 5], 3, '(0, 1000]', { step: 0.01 }),
     num('theta0', 'Initial angle', 'θ₀', 'rad', [-Math.PI, Math.PI], Math.PI / 4, '[-π, π]', { step: 0.001 }),
@@ -32,7 +34,7 @@ export const pendulum: DemoModel = {
     { key: 'T0', label: 'Small-angle period', symbol: 'T₀', unit: 's' },
     { key: 'T', label: 'Exact period', symbol: 'T', unit: 's' },
     { key: 'motion', label: 'Motion', symbol: '', unit: '' },
-    { key: 'thetaMax', label: 'Amplitude', symbol: 'θmax', unit: 'rad' },
+    { key: 'thetaMax', label: 'Amplitude', symbol: 'θ_max', unit: 'rad' },
   ],
   derive(p) {
     const q = read(p);
