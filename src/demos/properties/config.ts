@@ -1,0 +1,44 @@
+/**
+ * Run sizes and the fast-check settings of the registry-generated property tests.
+ *   npm test / npx vitest run src/demos/properties   a few hundred cases per model (the whole folder well under a minute)
+ *   npm run test:full  (VL_FULL=1)                   at least 10 000 cases per model
+ *   VL_SEED=<seed> [VL_PATH=<path>]                  replay a failure (both are printed with it)
+ * Seeds are random by default, so every run explores new cases; a failure's message carries the seed, the
+ * path and the shrunk counterexample.
+ */
+import fc from 'fast-check';
+
+export const FULL = process.env.VL_FULL === '1';
+
+/** Cases per property: `ordinary` in npm test, at least 10 000 (or `full`) with VL_FULL=1. */
+export function runs(ordinary: number, full = 10_000): number {
+  return FULL ? Math.max(10_000, full) : ordinary;
+}
+
+/** The per-test timeout (ms): vitest's 60 s normally, two hours in the full run. */
+export const TIMEOUT = FULL ? 2 * 3600_000 : 60_000;
+
+function replay(): Pick<fc.Parameters<unknown>, 'seed' | 'path'> {
+  const seed = process.env.VL_SEED;
+  const path = process.env.VL_PATH;
+  const out: Pick<fc.Parameters<unknown>, 'seed' | 'path'> = {};
+  if (seed !== undefined && seed !== '') out.seed = Number(seed);
+  if (path !== undefined && path !== '') out.path = path;
+  return out;
+}
+
+/**
+ * fc.assert with the suite's settings. On failure the error names the seed, the path and the counterexample
+ * (fast-check's report), plus the command that replays it.
+ */
+export function check<T>(prop: fc.IProperty<T>, numRuns: number, extra: fc.Parameters<T> = {}): void {
+  const params: fc.Parameters<T> = { numRuns, includeErrorInReport: true, ...replay(), ...extra };
+  try {
+    fc.assert(prop, params);
+  } catch (e) {
+    const msg = e instanceof Error ? e.message : String(e);
+    const m = /seed: (-?\d+), path: "([^"]*)"/.exec(msg);
+    const hint = m ? `\nReplay: VL_SEED=${m[1]} VL_PATH=${m[2]} npx vitest run src/demos/properties` : '';
+    throw new Error(`${msg}${hint}`, { cause: e });
+  }
+}

@@ -1,0 +1,175 @@
+/**
+ * Bugs the properties found in code this folder does not own (models, core, CLI), reported to their owners.
+ * Each has a reproduction: known-issues.test.ts checks that it still reproduces, so when it is fixed that
+ * test fails and the entry (and its tolerance below) must be removed. VL_STRICT=1 turns every tolerance off,
+ * so the properties themselves show the failures.
+ *
+ * Issues marked `extreme` appear only with values far outside any physical scale (the arbitraries' 'extreme'
+ * tier, VL_EXTREME=1); the others within the ordinary 15-decade tier, where the properties tolerate exactly
+ * the symptom described and nothing else.
+ */
+import type { DemoModel } from '../../core/demo-model.ts';
+import { defaults, parseNumber, type Params } from '../../core/param.ts';
+import { runSim } from '../../cli/sim.ts';
+import { findDemo } from '../registry.ts';
+import { energyHooks } from './energy-hooks.ts';
+
+export const STRICT = process.env.VL_STRICT === '1';
+
+export interface KnownIssue {
+  id: string;
+  /** Input, output, where. */
+  summary: string;
+  extreme: boolean;
+  /** true while the bug still shows. */
+  reproduces(): boolean;
+}
+
+function demo(id: string): DemoModel {
+  const d = findDemo(id);
+  if (!d) throw new Error(`demo ${id} is not registered`);
+  return d;
+}
+
+function paramsOf(id: string, over: Params): Params {
+  return { ...defaults(demo(id).params), ...over };
+}
+
+function sim(argv: string[]): { code: number; out: string; err: string[] } {
+  let out = '';
+  const err: string[] = [];
+  const code = runSim(argv, { out: (s) => { out += s; }, err: (s) => { err.push(s); } });
+  return { code, out, err };
+}
+
+export const knownIssues: readonly KnownIssue[] = [
+  {
+    id: 'frf-infinity',
+    extreme: false,
+    summary: 'absorber (and quarter-car by the same design) derive() returns ±Infinity inside frf.X1/X2 (Y/X) at an undamped '
+      + 'resonance on the grid, e.g. absorber m1=1 k1=1 mu=1 k2=0 c2=0: frf.X1[100] = Infinity (r = 1). The note says "(null)", '
+      + 'the CLI prints null, but derive() itself carries Infinity (src/models/absorber.ts absorberSteady, "return { X1: Infinity, '
+      + 'X2: Infinity }"; src/demos/quarter-car/definition.ts derive). DerivedValue (src/core/demo-model.ts) cannot hold null '
+      + 'inside an FRF array, so the fix needs the type widened to (number | null)[] first.',
+    reproduces() {
+      const v = demo('absorber').derive(paramsOf('absorber', { m1: 1, k1: 1, mu: 1, k2: 0, c2: 0 })).values.frf as { X1: number[] };
+      return !Number.isFinite(v.X1[100]);
+    },
+  },
+  {
+    id: 'cli-multiline-error',
+    extreme: false,
+    summary: 'CLI error messages echo the raw argument, so an argument with a newline makes the one-line error two lines: '
+      + '`sim free "a<LF>b"` writes `sim: "a<LF>b" is not key=value` (src/core/param.ts clip(), also '
+      + 'src/core/resolve.ts and src/cli/sim.ts clip()). clip() should escape control characters (JSON.stringify-like).',
+    reproduces() {
+      const r = sim(['free', 'a\nb']);
+      return r.code === 2 && r.err.length === 1 && /[\r\n]/.test(r.err[0].replace(/\n$/, ''));
+    },
+  },
+  {
+    id: 'pulse-short-td-accuracy',
+    extreme: false,
+    summary: 'pulse: a pulse much shorter than Tn is integrated at the absolute tolerance, not to 1e-6: shape=rectangular '
+      + 'td=1e-12 m=1 k=1 zeta=0 F0=1 tEnd=20 gives u(18.85) = −5.7e-12 while |u| ≤ 2 sin(ωn td/2) = 1e-12 (uMax = 1e-12 is '
+      + 'right). src/demos/pulse/definition.ts scales atol by xs = F0/k (scale: [xs, xs·wn]); the motion is ≈ ωn·td·F0/k. '
+      + 'Scaling by uMax·F0/k (already computed exactly) would fix it. Outside the slider range (td ≥ 0.05 s).',
+    reproduces() {
+      const p = paramsOf('pulse', { shape: 'rectangular', td: 1e-12, m: 1, k: 1, zeta: 0, F0: 1, tEnd: 20 });
+      const traj = demo('pulse').solve(p);
+      const bound = 2 * Math.sin(1e-12 / 2); // exact: u = cos(ωn(t − td)) − cos(ωn t) after the pulse, ωn = 1
+      let worst = 0;
+      for (let i = 0; i <= 2000; i++) worst = Math.max(worst, Math.abs(traj.at((20 * i) / 2000).u));
+      return worst > 2 * bound;
+    },
+  },
+  {
+    id: 'quarter-car-short-bump-accuracy',
+    extreme: false,
+    summary: 'quarter-car: the same for a bump much shorter than the wheel-hop period: road=bump bumpLength=1e-13 speed=1 '
+      + 'mBody=mWheel=kSusp=kTire=1 cSusp=0 Z=1: after the bump the undamped energy changes by about its own size '
+      + '(src/demos/quarter-car/definition.ts scales atol by the road amplitude A = Z; the motion is ≈ ω·d·Z).',
+    reproduces() {
+      const model = demo('quarter-car');
+      const hook = energyHooks['quarter-car'];
+      const p = paramsOf('quarter-car', { road: 'bump', bumpLength: 1e-13, speed: 1, mBody: 1, mWheel: 1, kSusp: 1, kTire: 1, cSusp: 0, Z: 1, tEnd: 80 });
+      const traj = model.solve(p);
+      const E: number[] = [], K: number[] = [];
+      for (let i = 0; i <= 400; i++) {
+        const e = hook.energy(p, traj, 1 + (78 * i) / 400, 0.01);
+        E.push(e.total);
+        K.push(e.kinetic);
+      }
+      return Math.max(...E.map((e) => Math.abs(e - E[0]))) > 0.1 * Math.max(...K);
+    },
+  },
+  {
+    id: 'chain-extreme-mass-throws',
+    extreme: true,
+    summary: 'two-dof/three-dof throw for extreme valid masses: `sim two-dof m2=5.56e-300 k2=1e9` exits 1 with "sim: internal error: '
+      + 'symmetricEigen: non-finite entry" (the CLI must exit 0 or 2). From chainDampingRate/chainModal (src/models/chain.ts → '
+      + 'src/solvers/symmetric-eigen.ts): K/m overflows. Also m1=1e-308 c1=1.',
+    reproduces() {
+      return sim(['two-dof', 'm2=5.56e-300', 'k2=1e9']).code === 1;
+    },
+  },
+  {
+    id: 'overflow-in-frequencies',
+    extreme: true,
+    summary: 'free/base/pulse/beam/quarter-car/coupled-pendulums/pendulum compute ω = √(k/m) etc. as the root of a quotient, '
+      + 'which overflows or underflows for extreme valid inputs although ω itself is representable: free m=1e-320 k=200 gives '
+      + 'wn = Infinity and Tn = 0 (true Tn = 2π√(m/k) = 4.4e-161 s; src/models/free-vibration.ts naturalFrequency, '
+      + 'src/demos/free/definition.ts derive). Math.sqrt(k)/Math.sqrt(m) (or hypot-style scaling) avoids it.',
+    reproduces() {
+      const v = demo('free').derive(paramsOf('free', { m: 1e-320, k: 200 })).values;
+      return v.Tn === 0 || !Number.isFinite(v.wn as number);
+    },
+  },
+  {
+    id: 'nan-channels-extreme',
+    extreme: true,
+    summary: 'channels that are NaN at t = 0 for extreme valid inputs (the CLI prints them as null in "series"): base m=1e-320 '
+      + 'z(0) = Z cos(Ω·0) with Ω = Infinity is NaN (src/demos/base/definition.ts map); pendulum g=5e-324 thetaLinear is NaN '
+      + '(src/models/pendulum.ts linearPendulum: ω0/w0 with w0 = 0); pulse shape=half-sine td=1.7e-308: F(0) is NaN; '
+      + 'beam L=1e-153: q(0) = sin(Inf·0) is NaN.',
+    reproduces() {
+      const z = demo('base').solve(paramsOf('base', { m: 1e-320, tEnd: 0.001 })).at(0).z;
+      return Number.isNaN(z);
+    },
+  },
+  {
+    id: 'pendulum-tiny-g-motion',
+    extreme: true,
+    summary: 'pendulum g=5e-324 (valid (0, 1000]), theta0 = π/4, omega0 = 0: derive says motion "rotation" (a release from rest '
+      + 'below π always librates) and T = null with "not finite" notes: in src/models/pendulum.ts pendulumRegime, q = ω0²/(4w0²) '
+      + 'is 0/0 = NaN when w0² underflows.',
+    reproduces() {
+      return demo('pendulum').derive(paramsOf('pendulum', { g: 5e-324, theta0: Math.PI / 4, omega0: 0 })).values.motion === 'rotation';
+    },
+  },
+];
+
+/** Is this derive() problem ("path: value") the known ±Infinity in an FRF array? */
+export function toleratedDerivedProblem(model: DemoModel, problem: string, hasNotes: boolean): boolean {
+  if (STRICT || !hasNotes) return false;
+  if (model.id !== 'absorber' && model.id !== 'quarter-car') return false;
+  return /^frf\.[A-Za-z0-9]+\[\d+\]: -?Infinity$/.test(problem);
+}
+
+/** Is an error line with a line break inside the known echo of an argument that contains one? */
+export function toleratedMultilineError(argv: readonly string[]): boolean {
+  return !STRICT && argv.some((a) => /[\r\n]/.test(a));
+}
+
+/**
+ * Is an exit 1 the known throw of the chain demos for an extreme mass or stiffness (chain-extreme-mass-throws)?
+ * Only when an argument carries a magnitude beyond 1e±250, where K/m overflows.
+ */
+export function toleratedInternalError(argv: readonly string[], err: readonly string[]): boolean {
+  if (STRICT || (argv[0] !== 'two-dof' && argv[0] !== 'three-dof')) return false;
+  if (!(err.length === 1 && /internal error: symmetricEigen: non-finite entry/.test(err[0]))) return false;
+  return argv.slice(1).some((a) => {
+    const x = Math.abs(parseNumber(a.slice(a.indexOf('=') + 1)) ?? NaN);
+    return x > 0 && (x < 1e-250 || x > 1e250);
+  });
+}
