@@ -10,7 +10,7 @@ export const freeText: DemoText = {
     String.raw`c = 2\zeta\sqrt{k m},\qquad \omega_n = \sqrt{k/m}`,
     String.raw`f_n = \frac{\omega_n}{2\pi},\qquad \omega_d = \omega_n\sqrt{1-\zeta^2}`,
   ],
-  about: `<p>A rigid block of mass $m$ slides without friction; a linear spring $k$ and a viscous dashpot $c$ connect
+  about: String.raw`<p>A rigid block of mass $m$ slides without friction; a linear spring $k$ and a viscous dashpot $c$ connect
   it to a fixed wall. The damping is given as the ratio $\zeta = c / (2\sqrt{km})$ of the coefficient to its
   critical value. With $x(0) = x_0$ and $\dot x(0) = v_0$ the motion is</p>
   <ul>
