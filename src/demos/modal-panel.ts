@@ -59,7 +59,7 @@ export function modalPanel(o: ModalPanelOptions): PanelSpec {
 function modeRow(r: number, n: number, start: () => void): { el: HTMLElement; show(w: number, phi: readonly number[], share: number): void } {
   const w = h('span', { role: 'cell', 'data-mode-w': r + 1 });
   const f = h('span', { role: 'cell' });
-  const pct = h('span', { role: 'cell', class: 'modal-share' });
+  const pct = h('span', { class: 'modal-share' });
   const bar = h('span', { class: 'share-bar', 'aria-hidden': 'true' });
   const shape = modeShape(n);
   const btn = h('button', { type: 'button', class: 'btn btn-mode', 'data-mode': r + 1 }, `Start in mode ${r + 1}`);
