@@ -9,8 +9,6 @@ import type { PanelSpec } from '../shell/panel.ts';
 import { formatValue } from '../core/format.ts';
 import { h } from '../ui/dom.ts';
 import { svgEl, setAttrs } from '../scene/svg.ts';
-// window.vibrationLab (the page's handle) is declared by the shell's page entry.
-import type {} from '../shell/start-demo.ts';
 
 export interface ModalPanelOptions {
   count: number;
@@ -31,9 +29,9 @@ export function modalPanel(o: ModalPanelOptions): PanelSpec {
     build(el, api) {
       const rows = Array.from({ length: o.count }, (_, r) => modeRow(r, o.count, () => {
         api.setParams(o.startParams(api.params(), r));
-        // Start the new motion from t = 0 and play it (the page's public handle; it exists once mounted).
-        window.vibrationLab?.setTime(0);
-        window.vibrationLab?.play(true);
+        // Start the new motion from t = 0 and play it.
+        api.setTime(0);
+        api.play(true);
       }));
       el.append(
         h('p', { class: 'modal-intro' },
