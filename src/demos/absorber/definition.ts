@@ -5,6 +5,7 @@ import { num } from '../../core/param-builders.ts';
 import type { Params } from '../../core/param.ts';
 import { integrate } from '../../models/integrate.ts';
 import { absorberFrequencies, absorberFrf, absorberRhs, denHartogParams, type AbsorberParams } from '../../models/absorber.ts';
+import { absorberText } from './text.ts';
 
 type Read = AbsorberParams & { F0: number; Omega: number; tEnd: number };
 
@@ -52,6 +53,7 @@ export const absorber: DemoModel = {
   id: 'absorber',
   title: 'Tuned vibration absorber',
   kind: 'time',
+  text: absorberText,
   params: [
     num('m1', 'Main mass', 'm₁', 'kg', [1, 10], 1, '(0, 1e6]', { step: 0.1 }),
     num('k1', 'Main stiffness', 'k₁', 'N/m', [50, 1000], 200, '(0, 1e9]', { step: 1 }),
