@@ -15,7 +15,7 @@ import { carOf, roadOf } from './params.ts';
 import type {} from '../../shell/start-demo.ts';
 
 /** Samples per period of the fastest motion for the RMS and lift-off scans, within [MIN, MAX] in all. */
-const PER_PERIOD = 16, MIN_SAMPLES = 20000, MAX_SAMPLES = 200000;
+const PER_PERIOD = 16, MIN_SAMPLES = 20000, MAX_SAMPLES = 100000;
 
 /** The scan's sample count: enough for the wheel hop and the road's fastest content over the run. */
 export function scanSamples(p: Params, tSpan: number): number {
