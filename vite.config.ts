@@ -41,7 +41,7 @@ export default defineConfig({
   base: './',
   plugins: [pagesPlugin(), classicScriptsPlugin(), katexWoff2Plugin(), noticesPlugin()],
   server: { open: false },
-  build: { target: 'es2022' },
+  build: { target: 'es2022', sourcemap: process.env.VL_SOURCEMAP === '1' },
   environments,
   builder: {
     async buildApp(builder) {
