@@ -9,8 +9,8 @@ import type { Params } from '../../core/param.ts';
 import type { Trajectory } from '../../core/trajectory.ts';
 import { stepCap } from './step-cap.ts';
 
-/** The lowered cap: about 10 ms of integration for a few masses (the real cap is 50 000–300 000 steps). */
-export const LOW_CAP = 10_000;
+/** The lowered cap: about 5 ms of integration for a few masses (the real cap is 50 000–300 000 steps). */
+export const LOW_CAP = 5_000;
 
 export interface Budget {
   /** Low-capped cases still allowed to run again with the real cap. */

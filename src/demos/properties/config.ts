@@ -2,7 +2,9 @@
  * Run sizes and the fast-check settings of the registry-generated property tests.
  *   npm test / npx vitest run src/demos/properties   a few hundred cases per model (the whole folder well under a minute)
  *   npm run test:full  (VL_FULL=1)                   at least 10 000 cases per model
+ *   VL_RUNS=<n>                                      n cases per property (e.g. a quick deeper look)
  *   VL_SEED=<seed> [VL_PATH=<path>]                  replay a failure (both are printed with it)
+ *   VL_EXTREME=1 / VL_STRICT=1                       the extreme tier / no known-issue tolerances (known-issues.ts)
  * Seeds are random by default, so every run explores new cases; a failure's message carries the seed, the
  * path and the shrunk counterexample.
  */
@@ -10,8 +12,10 @@ import fc from 'fast-check';
 
 export const FULL = process.env.VL_FULL === '1';
 
-/** Cases per property: `ordinary` in npm test, at least 10 000 (or `full`) with VL_FULL=1. */
+/** Cases per property: `ordinary` in npm test, at least 10 000 (or `full`) with VL_FULL=1, or VL_RUNS. */
 export function runs(ordinary: number, full = 10_000): number {
+  const forced = Number(process.env.VL_RUNS);
+  if (Number.isInteger(forced) && forced > 0) return forced;
   return FULL ? Math.max(10_000, full) : ordinary;
 }
 

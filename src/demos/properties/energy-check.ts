@@ -4,7 +4,7 @@
  * kinetic energy, as the spec compares energies.
  *
  * Tolerance 1e-6. The integrator keeps each step's local error below rtol = 1e-10 of the state, and its
- * energy error grows at most linearly in the number of steps; a window spans at most MAX_SHORT_PERIODS = 100
+ * energy error grows at most linearly in the number of steps; a window spans at most MAX_SHORT_PERIODS = 60
  * shortest periods (about 100 steps each), and over random cases the measured drift is about 1e-10 of the
  * energy per period, at most ~2e-8 over a window, so 1e-6 leaves a margin of 50 for the drift and for the
  * five-point velocity stencil of pulse/base/quarter-car (truncation (2π/400)⁴/30 ≈ 2e-9, rounding ≈ 1e-8),

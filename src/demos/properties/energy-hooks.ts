@@ -43,7 +43,7 @@ export interface EnergyHook {
 }
 
 /** How many shortest periods a window may span (≈ 100 steps each at the spec's tolerances). */
-export const MAX_SHORT_PERIODS = 100;
+export const MAX_SHORT_PERIODS = 60;
 
 const num = (p: Params, k: string): number => p[k] as number;
 

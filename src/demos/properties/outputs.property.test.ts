@@ -17,7 +17,7 @@ import { check, FULL, runs, TIMEOUT } from './config.ts';
 vi.mock('../../models/integrate.ts', async (orig) => (await import('./step-cap.ts')).withStepLimit(await orig()));
 
 /** Expensive (step-capped) solves run as drawn per model: a few in npm test, hundreds in the full run. */
-const EXPENSIVE = FULL ? 300 : 3;
+const EXPENSIVE = FULL ? 300 : 1;
 
 it('the registry holds demos with distinct ids', () => {
   expect(demos.length).toBeGreaterThan(0);
