@@ -188,3 +188,12 @@ test('no lift-off: the button is hidden', async ({ page, log }) => {
   await expect(page.locator('[data-action="show-liftoff"]')).toBeHidden();
   await expect(page.locator('[data-ride="verdict"]')).toContainText('stays compressed');
 });
+
+test('the comfort note follows the RMS acceleration', async ({ page, log }) => {
+  void log;
+  await openDemo(page, 'quarter-car', 'road=random&roadClass=A&t=0');
+  const calm = await page.locator('[data-ride="comfort"]').textContent();
+  await page.locator('select.word[data-key="roadClass"]').selectOption('E');
+  await expect(page.locator('[data-ride="comfort"]')).toContainText('extremely uncomfortable');
+  expect(calm).not.toContain('extremely');
+});

@@ -98,8 +98,8 @@ export const absorberView: DemoView = {
   }),
   plots: [
     {
-      kind: 'time', id: 'x', title: 'Displacements', y: { label: 'x', unit: 'm' },
-      series: [{ channel: 'x1', label: 'main x₁' }, { channel: 'x2', label: 'absorber x₂' }],
+      kind: 'time', id: 'x', title: 'Displacements', y: { label: 'x₁, x₂', unit: 'm' },
+      series: [{ channel: 'x1', label: 'main' }, { channel: 'x2', label: 'absorber' }],
     },
     {
       kind: 'curve', id: 'frf1', title: 'Main mass', x: R_AXIS, y: { label: '|X₁| / (F₀/k₁)', unit: '' },

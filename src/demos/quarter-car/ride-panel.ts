@@ -26,6 +26,19 @@ export function scanSamples(p: Params, tSpan: number): number {
   return Math.min(MAX_SAMPLES, Math.max(MIN_SAMPLES, n + (n % 2)));
 }
 
+/**
+ * ISO 2631-1:1997 Annex C's likely reactions to a frequency-weighted RMS acceleration (m/s²); its bands
+ * overlap, so each is cut at the start of the next. Our value is not weighted: only a sense of size.
+ */
+const COMFORT: [number, string][] = [
+  [0.315, 'not uncomfortable'], [0.63, 'a little uncomfortable'], [1, 'fairly uncomfortable'],
+  [1.6, 'uncomfortable'], [2.5, 'very uncomfortable'], [Infinity, 'extremely uncomfortable'],
+];
+
+export function comfortWord(rms: number): string {
+  return COMFORT.find(([limit]) => rms < limit)![1];
+}
+
 function mm(m: number): string {
   return `${formatValue(m * 1000, 3)} mm`;
 }
@@ -36,9 +49,10 @@ export const ridePanel: PanelSpec = {
   place: 'info',
   build(el) {
     const dd = (key: string): HTMLElement => h('dd', { 'data-ride': key });
-    const c = { acc: dd('accRms'), tire: dd('tireRms'), limit: dd('static'), lift: dd('liftoff') };
+    const c = { acc: dd('accRms'), tire: dd('tireRms'), share: dd('tireShare'), limit: dd('static'), lift: dd('liftoff') };
     const row = (text: string, v: HTMLElement): HTMLElement => h('div', { class: 'readout' }, h('dt', {}, text), v);
     const verdict = h('p', { class: 'ride-verdict', 'data-ride': 'verdict' });
+    const comfort = h('p', { class: 'ride-note', 'data-ride': 'comfort' });
     const show = h('button', { type: 'button', class: 'btn btn-liftoff', 'data-action': 'show-liftoff', hidden: true }, 'Show that moment');
     let liftAt: number | null = null;
     show.addEventListener('click', () => { if (liftAt !== null) window.vibrationLab?.setTime(liftAt); });
@@ -46,10 +60,11 @@ export const ridePanel: PanelSpec = {
       h('dl', { class: 'readouts' },
         row('RMS body acceleration (comfort)', c.acc),
         row('RMS tire deflection (road holding)', c.tire),
+        row('… as a share of the static deflection', c.share),
         row('Static tire deflection δₛₜ = weight / kₜ', c.limit),
         row('First lift-off', c.lift)),
-      verdict, show,
-      h('p', { class: 'ride-note' }, 'RMS over the whole run, 0 ≤ t ≤ t_end, start-up included.'),
+      comfort, verdict, show,
+      h('p', { class: 'ride-note' }, 'RMS values are over the whole run, start-up included.'),
     );
     return {
       update(p, _d, traj) {
@@ -60,7 +75,9 @@ export const ridePanel: PanelSpec = {
         const tire = rmsOf(traj, 'tireDefl', n);
         liftAt = firstLiftoff(traj, limit, 'tireDefl', n);
         c.acc.textContent = `${formatValue(acc, 3)} m/s²`;
-        c.tire.textContent = `${mm(tire)} (${formatValue((100 * tire) / limit, 2)} % of static)`;
+        comfort.textContent = `For scale: on ISO 2631-1's comfort scale this reads "${comfortWord(acc)}" (the standard weights the acceleration by frequency; this value is unweighted).`;
+        c.tire.textContent = mm(tire);
+        c.share.textContent = `${formatValue((100 * tire) / limit, 2)} %`;
         c.limit.textContent = mm(limit);
         c.lift.textContent = liftAt === null ? 'none' : `t = ${formatValue(liftAt, 4)} s`;
         verdict.textContent = liftAt === null
