@@ -139,7 +139,7 @@ export function quarterCarScene(o: QuarterCarSceneOptions): SceneSpec {
         kLabels.kt.set('k', 't', CX + 18, tireMid, 'start');
         names.body.set('m', 'b', CX + BODY.w / 2 + 10, yB + 5, 'start');
         names.wheel.set('m', 'w', CX + WHEEL.w / 2 + 10, yW + 5, 'start');
-        liftoff.set(lifted ? '⚠ Tire stretched past δₛₜ: a real wheel would leave the road here' : '', 14, 62, 'start');
+        liftoff.set(lifted ? '⚠ Tire stretched past δₛₜ: a real wheel would leave the road here' : '', 14, 68, 'start');
 
         // Rest levels (static equilibrium) of body, wheel and road, left of the car.
         const x0 = 18, x1 = CX - BODY.w / 2 - 10;
@@ -158,8 +158,8 @@ export function quarterCarScene(o: QuarterCarSceneOptions): SceneSpec {
         hBarText.set(`road length: ${lengthText(roadM)}`, W - 34 - roadM * pxPerM, 96, 'end');
 
         const [line1, line2] = o.caption(p, r);
-        caption.set(line1, 14, 22, 'start');
-        speed.set(line2, 14, 40, 'start');
+        caption.set(line1, 14, 24, 'start');
+        speed.set(line2, 14, 46, 'start');
       };
     },
   };
