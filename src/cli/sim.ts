@@ -10,6 +10,7 @@ import { sampleGrid } from '../core/trajectory.ts';
 import { toCsv } from '../core/csv.ts';
 import { VERSION } from '../core/version.ts';
 import type { DemoModel, DerivedValue } from '../core/demo-model.ts';
+import { clip } from '../core/clip.ts';
 
 export interface Io {
   out(s: string): void;
@@ -135,6 +136,3 @@ function json(obj: unknown): string {
   return JSON.stringify(obj, (_k, v: unknown) => (typeof v === 'number' && !Number.isFinite(v) ? null : v)) + '\n';
 }
 
-function clip(s: string): string {
-  return s.length > 40 ? `${s.slice(0, 40)}…` : s;
-}

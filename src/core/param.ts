@@ -2,6 +2,7 @@
  * Parameter descriptors: the single source for sliders, typed entry, URL keys, CLI keys and CSV headers.
  * Keys, units and ranges come from ../shared/spec/demos.md and are never renamed once published.
  */
+import { clip } from './clip.ts';
 
 /** A bound of a valid range; `open` excludes the bound itself, e.g. (0, 1e6]. */
 export interface Bound {
@@ -123,6 +124,3 @@ export function parseNumber(s: string): number | null {
   return Number.isFinite(v) ? v : null;
 }
 
-function clip(s: string): string {
-  return s.length > 40 ? `${s.slice(0, 40)}…` : s;
-}

@@ -5,6 +5,7 @@
 import type { DemoModel } from './demo-model.ts';
 import { defaults, parseNumber, type Params } from './param.ts';
 import { resolveParams } from './resolve.ts';
+import { clip } from './clip.ts';
 
 /** Page options that are not physics parameters (they never collide with a spec key). */
 export const RESERVED = ['t', 'embed', 'lock', 'controls', 'theme', 'fuzz', 'angle', 'freq', 'damping', 'play'] as const;
@@ -102,6 +103,3 @@ function fmtExact(x: number): string {
   return String(x);
 }
 
-function clip(s: string): string {
-  return s.length > 40 ? `${s.slice(0, 40)}…` : s;
-}

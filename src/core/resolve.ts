@@ -5,6 +5,7 @@
  */
 import type { DemoModel } from './demo-model.ts';
 import { checkValue, defaults, type Params } from './param.ts';
+import { clip } from './clip.ts';
 
 export interface Resolved {
   params: Params;
@@ -47,6 +48,3 @@ export function resolveParams(
   return { params, errors, taken };
 }
 
-function clip(s: string): string {
-  return s.length > 40 ? `${s.slice(0, 40)}…` : s;
-}

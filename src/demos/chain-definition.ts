@@ -91,18 +91,23 @@ export function chainDemo(count: number, id: string, title: string, text?: DemoT
     ],
     derive(p) {
       const q = chainParamsOf(p, count);
-      const { w, modes } = chainModal(q);
+      const modal = modalOrNull(q);
       const notes: string[] = [];
+      if (!modal) {
+        notes.push(OVERFLOW_NOTE);
+        return { values: { w: null, f: null, modes: null }, notes };
+      }
+      const { w, modes } = modal;
       if (q.c.some((c) => c > 0)) notes.push('w, f and modes are those of the undamped chain (damping left out).');
       return { values: { w, f: w.map((x) => x / (2 * Math.PI)), modes }, notes };
     },
     solve(p) {
       const q = chainParamsOf(p, count);
-      const { w } = chainModal(q);
+      const w = modalOrNull(q)?.w ?? [1, 1];
       const wMin = w[0], wMax = w[w.length - 1];
       const amp = Math.max(...q.x0.map(Math.abs), ...q.v0.map((v) => Math.abs(v) / wMin)) || 1;
       // If damping, not oscillation, sets the step size, a notice about "oscillations" would mislead.
-      const dampingStiff = chainDampingRate(q) > wMax;
+      const dampingStiff = dampingRateOrInf(q) > wMax;
       return integrate(
         {
           rhs: chainRhs(q),
@@ -116,4 +121,24 @@ export function chainDemo(count: number, id: string, title: string, text?: DemoT
       );
     },
   };
+}
+
+const OVERFLOW_NOTE = 'For these masses and stiffnesses the natural frequencies are beyond double precision (k/m overflows or underflows): w, f and modes are null.';
+
+/** The modal analysis, or null when k/m is beyond double precision (e.g. m = 1e-300 next to k = 1e9). */
+function modalOrNull(q: ChainParams): ReturnType<typeof chainModal> | null {
+  try {
+    const r = chainModal(q);
+    return r.w.every((x) => Number.isFinite(x) && x > 0) ? r : null;
+  } catch {
+    return null;
+  }
+}
+
+function dampingRateOrInf(q: ChainParams): number {
+  try {
+    return chainDampingRate(q);
+  } catch {
+    return Infinity;
+  }
 }

@@ -20,9 +20,10 @@ function contentOf(count: number): (p: Params, d: Derived) => ModalContent {
   return (p, d) => {
     if (p === lastP && d === lastD && last) return last;
     const q = chainParamsOf(p, count);
-    const w = d.values.w as readonly number[];
-    const modes = d.values.modes as readonly (readonly number[])[];
-    last = modalContent(modes, w, chainMatrices(q).M, q.x0, q.v0);
+    const w = d.values.w as readonly number[] | null;
+    const modes = d.values.modes as readonly (readonly number[])[] | null;
+    // No modal analysis (frequencies beyond double precision): the start has no modal content to show.
+    last = w && modes ? modalContent(modes, w, chainMatrices(q).M, q.x0, q.v0) : noContent(q.x0);
     lastP = p; lastD = d;
     return last;
   };
@@ -36,7 +37,7 @@ export function chainView(model: DemoModel, count: number): DemoView {
     scene: chainScene({
       count,
       label: `${count} blocks in a row, joined to a wall and to each other by springs and dashpots`,
-      amplitude: (p, d) => Math.max(...peakBound(d.values.modes as number[][], content(p, d).amplitude)),
+      amplitude: (p, d) => (d.values.modes ? Math.max(...peakBound(d.values.modes as number[][], content(p, d).amplitude)) : Math.max(...chainParamsOf(p, count).x0.map(Math.abs)) || 0.1),
       showDashpot: (p, i) => num(p, `c${i}`) > 0,
     }),
     plots: [
@@ -55,4 +56,9 @@ export function chainView(model: DemoModel, count: number): DemoView {
       shares: (p, d) => content(p, d).share,
     })],
   };
+}
+
+function noContent(x0: readonly number[]): ModalContent {
+  const z = x0.map(() => 0);
+  return { q0: z, dq0: z, amplitude: z, energy: z, share: z };
 }

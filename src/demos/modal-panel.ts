@@ -44,10 +44,10 @@ export function modalPanel(o: ModalPanelOptions): PanelSpec {
       );
       return {
         update(p, d) {
-          const w = d.values.w as readonly number[];
-          const modes = d.values.modes as readonly (readonly number[])[];
+          const w = d.values.w as readonly number[] | null;
+          const modes = d.values.modes as readonly (readonly number[])[] | null;
           const share = o.shares(p, d);
-          rows.forEach((row, r) => row.show(w[r], modes[r], share[r]));
+          rows.forEach((row, r) => row.show(w ? w[r] : NaN, modes ? modes[r] : new Array<number>(o.count).fill(0), share[r] ?? 0));
         },
       };
     },

@@ -10,7 +10,6 @@ import { runSim } from '../../cli/sim.ts';
 import { checkValue } from '../../core/param.ts';
 import type { DemoModel } from '../../core/demo-model.ts';
 import { anyString, HOSTILE_VALUES, pairsFor } from './hostile.ts';
-import { toleratedInternalError, toleratedMultilineError } from './known-issues.ts';
 import { check, runs, TIMEOUT } from './config.ts';
 
 // Successful runs solve; the lowered step cap keeps a stiff one cheap (see step-cap.ts).
@@ -38,14 +37,13 @@ function checkRun(argv: string[]): void {
   }
   const { code, out, err } = r;
   const where = `${JSON.stringify(argv)} → ${String(code)}, err ${JSON.stringify(err)}`;
-  if (code === 1 && toleratedInternalError(argv, err)) return;
   if (code !== 0 && code !== 2) throw new Error(`exit status must be 0 or 2: ${where}`);
   if (code === 2) {
     if (out.length !== 0) throw new Error(`exit 2 printed on out: ${where}`);
     if (err.length !== 1) throw new Error(`exit 2 must print exactly one error: ${where}`);
     const line = err[0].replace(/\n$/, '');
     if (line.trim() === '') throw new Error(`empty error line: ${where}`);
-    if (/[\r\n]/.test(line) && !toleratedMultilineError(argv)) throw new Error(`error is not one line: ${where}`);
+    if (/[\r\n]/.test(line)) throw new Error(`error is not one line: ${where}`);
     return;
   }
   if (err.length !== 0) throw new Error(`exit 0 printed on err: ${where}`);

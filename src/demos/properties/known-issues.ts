@@ -9,8 +9,7 @@
  * the symptom described and nothing else.
  */
 import type { DemoModel } from '../../core/demo-model.ts';
-import { defaults, parseNumber, type Params } from '../../core/param.ts';
-import { runSim } from '../../cli/sim.ts';
+import { defaults, type Params } from '../../core/param.ts';
 import { findDemo } from '../registry.ts';
 import { energyHooks } from './energy-hooks.ts';
 
@@ -35,13 +34,6 @@ function paramsOf(id: string, over: Params): Params {
   return { ...defaults(demo(id).params), ...over };
 }
 
-function sim(argv: string[]): { code: number; out: string; err: string[] } {
-  let out = '';
-  const err: string[] = [];
-  const code = runSim(argv, { out: (s) => { out += s; }, err: (s) => { err.push(s); } });
-  return { code, out, err };
-}
-
 export const knownIssues: readonly KnownIssue[] = [
   {
     id: 'frf-infinity',
@@ -54,17 +46,6 @@ export const knownIssues: readonly KnownIssue[] = [
     reproduces() {
       const v = demo('absorber').derive(paramsOf('absorber', { m1: 1, k1: 1, mu: 1, k2: 0, c2: 0 })).values.frf as { X1: number[] };
       return !Number.isFinite(v.X1[100]);
-    },
-  },
-  {
-    id: 'cli-multiline-error',
-    extreme: false,
-    summary: 'CLI error messages echo the raw argument, so an argument with a newline makes the one-line error two lines: '
-      + '`sim free "a<LF>b"` writes `sim: "a<LF>b" is not key=value` (src/core/param.ts clip(), also '
-      + 'src/core/resolve.ts and src/cli/sim.ts clip()). clip() should escape control characters (JSON.stringify-like).',
-    reproduces() {
-      const r = sim(['free', 'a\nb']);
-      return r.code === 2 && r.err.length === 1 && /[\r\n]/.test(r.err[0].replace(/\n$/, ''));
     },
   },
   {
@@ -101,16 +82,6 @@ export const knownIssues: readonly KnownIssue[] = [
         K.push(e.kinetic);
       }
       return Math.max(...E.map((e) => Math.abs(e - E[0]))) > 0.1 * Math.max(...K);
-    },
-  },
-  {
-    id: 'chain-extreme-mass-throws',
-    extreme: true,
-    summary: 'two-dof/three-dof throw for extreme valid masses: `sim two-dof m2=5.56e-300 k2=1e9` exits 1 with "sim: internal error: '
-      + 'symmetricEigen: non-finite entry" (the CLI must exit 0 or 2). From chainDampingRate/chainModal (src/models/chain.ts → '
-      + 'src/solvers/symmetric-eigen.ts): K/m overflows. Also m1=1e-308 c1=1.',
-    reproduces() {
-      return sim(['two-dof', 'm2=5.56e-300', 'k2=1e9']).code === 1;
     },
   },
   {
@@ -154,22 +125,4 @@ export function toleratedDerivedProblem(model: DemoModel, problem: string, hasNo
   if (STRICT || !hasNotes) return false;
   if (model.id !== 'absorber' && model.id !== 'quarter-car') return false;
   return /^frf\.[A-Za-z0-9]+\[\d+\]: -?Infinity$/.test(problem);
-}
-
-/** Is an error line with a line break inside the known echo of an argument that contains one? */
-export function toleratedMultilineError(argv: readonly string[]): boolean {
-  return !STRICT && argv.some((a) => /[\r\n]/.test(a));
-}
-
-/**
- * Is an exit 1 the known throw of the chain demos for an extreme mass or stiffness (chain-extreme-mass-throws)?
- * Only when an argument carries a magnitude beyond 1e±250, where K/m overflows.
- */
-export function toleratedInternalError(argv: readonly string[], err: readonly string[]): boolean {
-  if (STRICT || (argv[0] !== 'two-dof' && argv[0] !== 'three-dof')) return false;
-  if (!(err.length === 1 && /internal error: symmetricEigen: non-finite entry/.test(err[0]))) return false;
-  return argv.slice(1).some((a) => {
-    const x = Math.abs(parseNumber(a.slice(a.indexOf('=') + 1)) ?? NaN);
-    return x > 0 && (x < 1e-250 || x > 1e250);
-  });
 }
