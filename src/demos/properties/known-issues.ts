@@ -49,22 +49,6 @@ export const knownIssues: readonly KnownIssue[] = [
     },
   },
   {
-    id: 'pulse-short-td-accuracy',
-    extreme: false,
-    summary: 'pulse: a pulse much shorter than Tn is integrated at the absolute tolerance, not to 1e-6: shape=rectangular '
-      + 'td=1e-12 m=1 k=1 zeta=0 F0=1 tEnd=20 gives u(18.85) = −5.7e-12 while |u| ≤ 2 sin(ωn td/2) = 1e-12 (uMax = 1e-12 is '
-      + 'right). src/demos/pulse/definition.ts scales atol by xs = F0/k (scale: [xs, xs·wn]); the motion is ≈ ωn·td·F0/k. '
-      + 'Scaling by uMax·F0/k (already computed exactly) would fix it. Outside the slider range (td ≥ 0.05 s).',
-    reproduces() {
-      const p = paramsOf('pulse', { shape: 'rectangular', td: 1e-12, m: 1, k: 1, zeta: 0, F0: 1, tEnd: 20 });
-      const traj = demo('pulse').solve(p);
-      const bound = 2 * Math.sin(1e-12 / 2); // exact: u = cos(ωn(t − td)) − cos(ωn t) after the pulse, ωn = 1
-      let worst = 0;
-      for (let i = 0; i <= 2000; i++) worst = Math.max(worst, Math.abs(traj.at((20 * i) / 2000).u));
-      return worst > 2 * bound;
-    },
-  },
-  {
     id: 'quarter-car-short-bump-accuracy',
     extreme: false,
     summary: 'quarter-car: the same for a bump much shorter than the wheel-hop period: road=bump bumpLength=1e-13 speed=1 '

@@ -72,7 +72,10 @@ export const pulse: DemoModel = {
     const wn = Math.sqrt(q.k / q.m);
     const c = 2 * q.zeta * Math.sqrt(q.k * q.m);
     const segs = loadSegments(q.shape, q.td);
-    const xs = q.F0 / q.k; // static deflection under F0: the scale of x
+    const xs = q.F0 / q.k; // static deflection under F0: u = x / xs
+    // The tolerance follows the motion's true size, uMax·xs (exact, from the closed form): a very short pulse moves
+    // the block far less than xs, and an absolute tolerance of 1e-12·xs would then swamp it.
+    const size = Math.min(Math.max(pulsePeak(q.shape, wn, q.zeta, q.td).uMax, 1e-30), 1) * xs;
     const { m, k, F0 } = q;
     return integrate(
       {
@@ -83,7 +86,7 @@ export const pulse: DemoModel = {
         },
         y0: [0, 0],
         tEnd: q.tEnd,
-        scale: [xs, xs * wn],
+        scale: [size, size * wn],
         breakpoints: loadBreakpoints(q.shape, q.td),
         shortestPeriod: (2 * Math.PI) / wn,
       },
