@@ -7,7 +7,7 @@ for (const theme of ['light', 'dark', 'projector']) {
     await page.goto('index.html');
     await page.evaluate((t) => { document.documentElement.dataset.theme = t; }, theme);
     await page.evaluate(() => document.fonts.ready);
-    await expect(page).toHaveScreenshot(`gallery-${theme}.png`, { fullPage: true });
+    await expect(page).toHaveScreenshot(`gallery-${theme}.png`);
   });
   for (const id of demoPages) {
     test(`${id}, ${theme}`, async ({ page }) => {
@@ -15,7 +15,7 @@ for (const theme of ['light', 'dark', 'projector']) {
       await page.waitForFunction(() => window.vibrationLab !== undefined);
       await page.evaluate(() => document.fonts.ready);
       await page.waitForTimeout(200);
-      await expect(page).toHaveScreenshot(`${id}-${theme}.png`, { fullPage: true });
+      await expect(page).toHaveScreenshot(`${id}-${theme}.png`);
     });
   }
 }
