@@ -70,8 +70,8 @@ export const absorber: DemoModel = {
     { key: 'F', label: 'Force on the main mass', symbol: 'F', unit: 'N' },
   ],
   derived: [
-    { key: 'wp', label: 'Main system alone', symbol: 'ωp', unit: 'rad/s' },
-    { key: 'wa', label: 'Absorber alone', symbol: 'ωa', unit: 'rad/s' },
+    { key: 'wp', label: 'Main system alone', symbol: 'ω_p', unit: 'rad/s' },
+    { key: 'wa', label: 'Absorber alone', symbol: 'ω_a', unit: 'rad/s' },
     { key: 'w', label: 'Natural frequencies of the pair', symbol: 'ω', unit: 'rad/s' },
     { key: 'frf', label: 'Steady amplitudes over F₀/k₁', symbol: 'X₁, X₂', unit: '', show: 'data' },
   ],
