@@ -54,6 +54,8 @@ export const en = {
   tryThis: 'Try this',
   setItUp: 'Set it up',
   forInstructors: 'For instructors',
+  assignmentLink: 'Assignment link, the first prompt\'s setting with its parameters locked:',
+  assignmentHint: '(open it, then use Embed to get the iframe code for your course page).',
   copyLink: 'Copy link',
   linkCopied: 'Link copied: it opens this demo with these parameters.',
   copyThisLink: (url: string) => `Copy this link: ${url}`,

@@ -3,6 +3,8 @@ import { msg } from '../i18n/messages.ts';
 import type { DemoModel } from '../core/demo-model.ts';
 import type { Params } from '../core/param.ts';
 import { h } from '../ui/dom.ts';
+import { defaults } from '../core/param.ts';
+import { serializeQuery } from '../core/query.ts';
 
 export function teachingPanel(container: HTMLElement, model: DemoModel, setParams: (p: Params) => void, instructorHtml: string | null): void {
   const tries = model.text?.tryThis ?? [];
@@ -21,7 +23,22 @@ export function teachingPanel(container: HTMLElement, model: DemoModel, setParam
     if (tpl) {
       const d = h('details', { class: 'instructor' }, h('summary', {}, msg.forInstructors));
       d.append(tpl.content.cloneNode(true));
+      const link = assignmentLink(model);
+      if (link) d.append(h('p', { class: 'assignment-link' }, msg.assignmentLink, ' ', h('a', { href: link.href, 'data-assignment': '' }, link.text), ` ${msg.assignmentHint}`));
       container.append(d);
     }
   }
+}
+
+/**
+ * A ready assignment: the first "Try this" setting with its parameters locked, as a relative link (it works on a
+ * host, in an LMS file area and from the unzipped folder alike); the Embed button turns it into iframe code.
+ */
+function assignmentLink(model: DemoModel): { href: string; text: string } | null {
+  const first = model.text?.tryThis?.[0];
+  if (!first) return null;
+  const keys = Object.keys(first.params).filter((k) => model.params.some((d) => d.key === k));
+  if (!keys.length) return null;
+  const q = serializeQuery(model, { params: { ...defaults(model.params), ...first.params }, t: null, embed: true, lock: keys, hideControls: false, options: {} });
+  return { href: `${model.id}.html?${q}`, text: `${model.id}.html?${q}` };
 }

@@ -143,3 +143,18 @@ test('the gallery links to the demo', async ({ page, log }) => {
   await page.waitForFunction(() => window.vibrationLab !== undefined);
   await expect(page.locator('h1')).toHaveText('Free vibration');
 });
+
+test('the instructor note offers an assignment link with the first prompt\'s parameters locked', async ({ page, log }) => {
+  void log;
+  await openDemo(page, 'free');
+  await page.locator('details.instructor summary').click();
+  const a = page.locator('a[data-assignment]');
+  const href = (await a.getAttribute('href'))!;
+  const q = new URL(href, 'http://x/').searchParams;
+  expect(q.get('embed')).toBe('1');
+  expect(q.get('lock')!.split(',').sort()).toEqual(['k', 'm', 'zeta']);
+  await a.click();
+  await page.waitForFunction(() => window.vibrationLab !== undefined);
+  await expect(page.locator('input.slider[data-key="m"]')).toBeDisabled();
+  expect((await demoState(page)).params.m).toBe(20);
+});
