@@ -29,11 +29,14 @@ export interface LatencyRun {
   /** Per slider: the synchronous update's median and p95 (ms), to see which parameter is expensive. */
   perKey: Record<string, { n: number; median: number; p95: number }>;
   skipped: number;
+  /** The synchronous update split by the shell's phase marks (absent until the shell marks its phases). */
+  phases?: Record<string, Summary>;
   /** The run hit its time budget before all its changes. */
   cut: boolean;
   /** Main-thread time per change from the DevTools Performance metrics over the run (mean, ms): JavaScript,
-   * layout, style recalculation and all tasks; the steps' own protocol traffic is in `task` too. */
-  perChange: { script: number; layout: number; style: number; task: number };
+   * layout, style recalculation and all tasks (the steps' own protocol traffic is in `task` too); and how many
+   * layouts and style recalculations ran per change (more than one each means forced synchronous layouts). */
+  perChange: { script: number; layout: number; style: number; task: number; layouts: number; styles: number };
 }
 
 export async function readSliders(page: Page): Promise<SliderInfo[]> {
@@ -125,21 +128,26 @@ Promise<{ run: LatencyRun; params: Params[] }> {
   const after = await metrics(cdp);
   await cdp.send('Performance.disable');
   await cdp.send('Emulation.setCPUThrottlingRate', { rate: 1 });
-  const per1 = (k: string): number => ((after[k] ?? 0) - (before[k] ?? 0)) * 1000 / Math.max(recs.length, 1);
+  const count = (k: string): number => ((after[k] ?? 0) - (before[k] ?? 0)) / Math.max(recs.length, 1);
+  const per1 = (k: string): number => count(k) * 1000;
   const perKey: LatencyRun['perKey'] = {};
   for (const s of sliders) {
     const sync = recs.filter((r) => r.key === s.key).map((r) => r.tSync - r.tIn);
     const sm = summarize(sync);
     perKey[s.key] = { n: sm.n, median: sm.median, p95: sm.p95 };
   }
+  const phaseNames = [...new Set(recs.flatMap((r) => Object.keys(r.phases ?? {})))];
+  const phases = phaseNames.length
+    ? Object.fromEntries(phaseNames.map((n) => [n, summarize(recs.filter((r) => r.phases?.[n] !== undefined).map((r) => r.phases![n]))]))
+    : undefined;
   return {
     run: {
-      throttle, changes: recs.length,
+      throttle, changes: recs.length, phases,
       sync: summarize(recs.map((r) => r.tSync - r.tIn)),
       raf: summarize(recs.map((r) => r.tRaf - r.tIn)),
       frame: summarize(recs.map((r) => r.tPaint - r.tIn)),
       perKey, skipped, cut,
-      perChange: { script: per1('ScriptDuration'), layout: per1('LayoutDuration'), style: per1('RecalcStyleDuration'), task: per1('TaskDuration') },
+      perChange: { script: per1('ScriptDuration'), layout: per1('LayoutDuration'), style: per1('RecalcStyleDuration'), task: per1('TaskDuration'), layouts: count('LayoutCount'), styles: count('RecalcStyleCount') },
     },
     params,
   };

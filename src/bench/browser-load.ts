@@ -31,6 +31,8 @@ export async function measureLoad(ctx: BrowserContext, url: string, loads: numbe
     await page.waitForFunction((d) => (d ? window.__vlBench?.load.firstFrame : window.__vlBench?.load.loadFrame) !== undefined, demo, { timeout: 30_000 });
     // On the load whose requests are counted, let late requests (fonts) finish.
     if (i === 1) await page.waitForTimeout(400);
+    // The paint timing entry can arrive a frame after the first contentful paint itself.
+    await page.waitForFunction(() => performance.getEntriesByName('first-contentful-paint').length > 0, null, { timeout: 1000 }).catch(() => {});
     const r = await page.evaluate((d) => {
       const l = window.__vlBench!.load;
       return {

@@ -99,14 +99,15 @@ export async function benchPage(browser: Browser, o: BenchOptions, id: string, r
   }
 }
 
-export async function profilePage(browser: Browser, o: BenchOptions, id: string, res: PageResult, slider: boolean, anim: boolean): Promise<void> {
+/** Profiles on the unminified build: slider steps, playback, and a load from file:// (from the gallery page). */
+export async function profilePage(browser: Browser, o: BenchOptions, id: string, res: PageResult, what: { slider: boolean; anim: boolean; load: boolean }): Promise<void> {
   const ctx = await browser.newContext({ viewport: VIEWPORT });
   await ctx.addInitScript(instrumentPage);
   const url = `${pathToFileURL(resolve(o.profileDist!)).href}/${id}.html?t=0`;
   const maps = mapsFor(o.profileDist!);
-  res.profile = {};
+  res.profile ??= {};
   try {
-    if (slider) {
+    if (what.slider) {
       const page = await open(ctx, url);
       const cdp = await ctx.newCDPSession(page);
       await startProfile(cdp);
@@ -114,12 +115,23 @@ export async function profilePage(browser: Browser, o: BenchOptions, id: string,
       res.profile.slider = await stopProfile(cdp, maps);
       await page.close();
     }
-    if (anim) {
+    if (what.anim) {
       const page = await open(ctx, url);
       const cdp = await ctx.newCDPSession(page);
       await startProfile(cdp);
       await measureAnimation(page, cdp, Math.min(o.animSeconds, 3));
       res.profile.animation = await stopProfile(cdp, maps);
+      await page.close();
+    }
+    if (what.load) {
+      // Start on the gallery page so the profiler is running before the demo's document starts loading.
+      const page = await ctx.newPage();
+      await page.goto(`${pathToFileURL(resolve(o.profileDist!)).href}/index.html`);
+      const cdp = await ctx.newCDPSession(page);
+      await startProfile(cdp);
+      await page.goto(url);
+      await page.waitForFunction(() => window.__vlBench?.load.firstFrame !== undefined, null, { timeout: 30_000 });
+      res.profile.load = await stopProfile(cdp, maps);
       await page.close();
     }
   } finally {

@@ -8,7 +8,8 @@
  *
  * Cost: for integrated demos, the work the solve asked for, attempts × tEnd / tReached (so a truncated solve
  * counts what it would have needed), which is deterministic; for closed-form demos (no solver statistics), the
- * median time of derive + solve (+ shape), with a 10 % margin against noise.
+ * median time of derive + solve (+ shape), kept only when 30 % slower (below a millisecond, timings on a shared
+ * machine differ by more than that between runs).
  */
 import type { DemoModel } from '../core/demo-model.ts';
 import { defaults, type NumberParam, type ParamDesc, type Params, type ParamValue } from '../core/param.ts';
@@ -116,7 +117,7 @@ export function heaviestInSliders(model: DemoModel, budgetMs = 20_000): HeavyRes
   const t0 = performance.now();
   let best = reconcile(model, defaults(model.params));
   const timeBased = model.solve(best).stats === undefined;
-  const margin = timeBased ? 1.1 : 1;
+  const margin = timeBased ? 1.3 : 1;
   let bestDemand = quickDemand(model, best, timeBased);
   let solves = 1, stoppedEarly = false;
   search: for (let pass = 0; pass < 2; pass++) {

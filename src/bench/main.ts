@@ -98,10 +98,10 @@ export async function runBench(o: BenchOptions): Promise<Results> {
         // Profile the worst page of each over-budget kind (slider steps, playback), not every page: the
         // profile says what dominates, and the pages share their code.
         const worst = (b: string): string | undefined => r.budgets.filter((v) => v.budget === b && !v.within).sort((x, y) => y.value - x.value)[0]?.subject;
-        const sliderPage = worst('sync') ?? worst('sync4x'), animPage = worst('anim');
-        for (const id of new Set([sliderPage, animPage].filter((x): x is string => x !== undefined))) {
+        const sliderPage = worst('sync') ?? worst('sync4x'), animPage = worst('anim'), loadPage = worst('load');
+        for (const id of new Set([sliderPage, animPage, loadPage].filter((x): x is string => x !== undefined))) {
           o.log(`profile: ${id}`);
-          await profilePage(browser, o, id, r.pages.find((p) => p.page === id)!, id === sliderPage, id === animPage);
+          await profilePage(browser, o, id, r.pages.find((p) => p.page === id)!, { slider: id === sliderPage, anim: id === animPage, load: id === loadPage });
         }
       }
       if (r.size) {

@@ -7,7 +7,8 @@
  *   message posted from the rAF callback runs after style, layout and paint of that frame);
  * - slider input: a capture listener on window sees each `input` event of an `input.slider` first, a bubble
  *   listener on window sees it after the control's own listener has run the whole synchronous update
- *   (re-solve, plots, scene, readouts); then the next rAF and the end of its rendering;
+ *   (re-solve, plots, scene, readouts); then the next rAF and the end of its rendering; and the shell's phase
+ *   marks, when it has them (see InputRecord.phases);
  * - animation: requestAnimationFrame is wrapped so each callback's run time is recorded with its frame's
  *   timestamp (the clock's tick is a rAF callback), and a separate rAF loop records every frame's time.
  *
@@ -21,6 +22,12 @@ export interface InputRecord {
   /** The next rAF callback and the end of that frame's rendering. */
   tRaf: number;
   tPaint: number;
+  /**
+   * The shell's own phases, if it marks them: `performance.mark('vl:start')` when a parameter change begins,
+   * then `performance.mark('vl:<phase>')` at the end of each phase (e.g. vl:derive, vl:solve, vl:sample,
+   * vl:readouts, vl:panels, vl:plots, vl:scene). Each phase's duration is the time since the previous mark, ms.
+   */
+  phases?: Record<string, number>;
 }
 
 export interface BenchProbe {
@@ -43,7 +50,7 @@ export function instrumentPage(): void {
     raf0(() => {
       const tRaf = performance.now();
       const ch = new MessageChannel();
-      ch.port1.onmessage = () => { ch.port1.close(); done(tRaf, performance.now()); };
+      ch.port1.onmessage = () => { const t = performance.now(); ch.port1.close(); done(tRaf, t); };
       ch.port2.postMessage(0);
     });
   };
@@ -103,6 +110,12 @@ export function instrumentPage(): void {
     const rec = current;
     current = null;
     rec.tSync = performance.now();
+    const marks = performance.getEntriesByType('mark').filter((m) => m.name.startsWith('vl:'));
+    if (marks.length > 1) {
+      rec.phases = {};
+      for (let i = 1; i < marks.length; i++) rec.phases[marks[i].name.slice(3)] = marks[i].startTime - marks[i - 1].startTime;
+    }
+    for (const m of marks) performance.clearMarks(m.name);
     afterFrame((tRaf, tEnd) => {
       rec.tRaf = tRaf;
       rec.tPaint = tEnd;

@@ -53,13 +53,20 @@ export function textReport(r: Results): string {
           p.model ? f(l.normal.sync.median - p.model.total.median) : '–'];
       })));
     out.push('Node model = derive + solve + sampling (1201 points) of the same parameter sets, in Node (median / p95);');
-    out.push('main thread per change (unthrottled, mean) from DevTools Performance metrics: script, layout, style, all tasks.');
-    out.push(table(['page', 'derive', 'solve', 'sample', 'most steps', 'slowest slider (median sync)', 'script', 'layout', 'style', 'all tasks'], demoPages.filter((p) => p.model).map((p) => {
+    out.push('main thread per change (unthrottled, mean) from DevTools Performance metrics: script, layout, style, all tasks (ms), and layouts / style recalculations per change.');
+    out.push(table(['page', 'derive', 'solve', 'sample', 'most steps', 'slowest slider (median sync)', 'script', 'layout', 'style', 'all tasks', 'layouts', 'styles'], demoPages.filter((p) => p.model).map((p) => {
       const m = p.model!, c = p.latency!.normal.perChange;
       const worst = Object.entries(p.latency!.normal.perKey).sort((a, b) => b[1].median - a[1].median)[0];
       return [p.page, `${f(m.derive.median, 3)} / ${f(m.derive.p95, 3)}`, `${f(m.solve.median)} / ${f(m.solve.p95)}`, `${f(m.sample.median)} / ${f(m.sample.p95)}`,
-        m.maxSteps === null ? '–' : String(m.maxSteps), worst ? `${worst[0]} ${f(worst[1].median)}` : '–', f(c.script), f(c.layout), f(c.style), f(c.task)];
+        m.maxSteps === null ? '–' : String(m.maxSteps), worst ? `${worst[0]} ${f(worst[1].median)}` : '–', f(c.script), f(c.layout), f(c.style), f(c.task), f(c.layouts, 1), f(c.styles, 1)];
     })));
+  }
+  const split = demoPages.filter((p) => p.latency!.normal.phases);
+  if (split.length) {
+    out.push('', 'Synchronous update by the shell\'s phase marks (vl:*), unthrottled, median / p95');
+    for (const p of split) {
+      out.push(`  ${p.page}: ${Object.entries(p.latency!.normal.phases!).map(([k, s]) => `${k} ${f(s.median)} / ${f(s.p95)}`).join(', ')}`);
+    }
   }
   const anim = r.pages.filter((p) => p.animation);
   if (anim.length) {
@@ -93,7 +100,7 @@ export function textReport(r: Results): string {
       out.push(`  ${page} JS by origin (unminified bytes): ${c.slice(0, 8).map((x) => `${x.group} ${(x.share * 100).toFixed(0)}%`).join(', ')}`);
     }
   }
-  const prof = r.pages.filter((p) => p.profile && (p.profile.slider || p.profile.animation));
+  const prof = r.pages.filter((p) => p.profile && Object.values(p.profile).some(Boolean));
   if (prof.length) {
     out.push('', 'Profiles where a time budget is over (self time, unminified build, V8 sampling at 100 µs)');
     for (const p of prof) {
@@ -170,6 +177,16 @@ export function markdownSection(r: Results): string {
     'The calibration solve (a fixed Dormand–Prince run in Node, ms) at the start and the end shows how busy the machine was.');
   if (r.size) {
     lines.push('', `Whole build: ${r.size.files} files, ${kb(r.size.totalBytes)} KB; offline zip ${(r.size.zipBytes / 1e6).toFixed(2)} MB (≤ ${BUDGETS.zip.limit} MB ${v(r, BUDGETS.zip, 'offline zip') === 'within' ? '✓' : '**over**'}).`);
+  }
+  const prof = r.pages.filter((p) => p.profile && Object.values(p.profile).some(Boolean));
+  if (prof.length) {
+    lines.push('', 'What dominates where a time budget is over (`--profile`: V8 sampling profile on an unminified build, self time; "(program)" is the browser\'s own work: style, layout, paint, parsing):', '');
+    for (const p of prof) {
+      for (const [what, s] of Object.entries(p.profile!)) {
+        if (!s) continue;
+        lines.push(`- ${p.page}, ${what}: ${s.functions.slice(0, 5).map((x) => `\`${x.name}\` (${x.module}) ${(x.share * 100).toFixed(0)} %`).join(', ')}`);
+      }
+    }
   }
   if (r.workPrecision) {
     lines.push('', 'Integrator work–precision (right-hand-side evaluations and max error; rtol = atol = tol):', '');

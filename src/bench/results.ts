@@ -44,7 +44,7 @@ export interface PageResult {
   model?: ModelTiming;
   animation?: AnimationRun;
   load?: { file: LoadRun; http: LoadRun };
-  profile?: { slider?: ProfileSummary; animation?: ProfileSummary };
+  profile?: { slider?: ProfileSummary; animation?: ProfileSummary; load?: ProfileSummary };
 }
 
 export interface DemoHeavy {
