@@ -13,8 +13,12 @@ const TAGS = ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa', 'wcag22aa'];
 // both ways), which keeps CI within its time.
 test.beforeEach(({ baseURL }) => { test.skip(!baseURL?.startsWith('http'), 'accessibility checks run over http'); });
 
-async function axe(page: Page, what: string): Promise<void> {
-  const r = await new AxeBuilder({ page }).withTags(TAGS).analyze();
+/** axe on the page (or only `scope`); `rules` narrows it to the rules a change can affect (e.g. a theme: contrast). */
+async function axe(page: Page, what: string, scope?: string, rules?: string[]): Promise<void> {
+  let b = new AxeBuilder({ page });
+  b = rules ? b.withRules(rules) : b.withTags(TAGS);
+  if (scope) b = b.include(scope);
+  const r = await b.analyze();
   const v = r.violations.map((x) => `${what}: ${x.id} (${x.impact}) ${x.nodes.slice(0, 3).map((n) => n.target.join(' ')).join(' | ')}`);
   expect(v).toEqual([]);
 }
@@ -26,9 +30,10 @@ async function setTheme(page: Page, theme: string): Promise<void> {
 test('gallery: axe in every theme', async ({ page, log }) => {
   void log;
   await page.goto('index.html');
-  for (const theme of ['light', 'dark', 'projector']) {
+  await axe(page, 'gallery light');
+  for (const theme of ['dark', 'projector']) {
     await setTheme(page, theme);
-    await axe(page, `gallery ${theme}`);
+    await axe(page, `gallery ${theme}`, undefined, ['color-contrast', 'link-in-text-block']);
   }
 });
 
@@ -37,9 +42,11 @@ for (const id of demoPages) {
     void log;
     test.setTimeout(120_000); // eight full axe runs
     await openDemo(page, id, 't=0.4');
-    for (const theme of ['light', 'dark', 'projector']) {
+    await axe(page, `${id} light paused`);
+    // A theme changes colours only: the contrast rules over the whole page in the other themes.
+    for (const theme of ['dark', 'projector']) {
       await setTheme(page, theme);
-      await axe(page, `${id} ${theme} paused`);
+      await axe(page, `${id} ${theme} paused`, undefined, ['color-contrast', 'link-in-text-block']);
     }
     await setTheme(page, 'light');
     await page.locator('[data-action="play"]').click();
@@ -47,12 +54,13 @@ for (const id of demoPages) {
     await page.locator('[data-action="play"]').click();
     for (const dlg of ['embed', 'export', 'display']) {
       await page.locator(`[data-action="${dlg}"]`).click();
-      await axe(page, `${id} ${dlg} dialog`);
+      await axe(page, `${id} ${dlg} dialog`, 'dialog[open]');
       await page.keyboard.press('Escape');
     }
     await page.locator('#about summary').click();
     await page.locator('.data-table summary').first().click();
-    await axe(page, `${id} about and data table open`);
+    await axe(page, `${id} about and data table open`, '#about');
+    await axe(page, `${id} data table open`, '.data-table[open]');
   });
 
   test(`${id}: keyboard only — set a value, play, pause, reset, export`, async ({ page, log }) => {
