@@ -114,7 +114,8 @@ test('sliders follow the ARIA slider pattern with units in aria-valuetext; targe
     if (!(key === 'Home' && v0 === '50')) expect(await k.inputValue(), key).not.toBe(v0);
   }
   const small = await page.evaluate(() => [...document.querySelectorAll('button, input, select, summary, a')]
-    .filter((e) => (e as HTMLElement).offsetParent !== null && !e.closest('.katex, .visually-hidden') && !(e as HTMLElement).matches('.visually-hidden'))
+    // Links inside a sentence are exempt from the target size (WCAG 2.5.8, "inline").
+    .filter((e) => (e as HTMLElement).offsetParent !== null && !e.closest('.katex, .visually-hidden') && !(e as HTMLElement).matches('.visually-hidden, p a, li a'))
     .map((e) => ({ e: e.outerHTML.slice(0, 60), r: e.getBoundingClientRect() }))
     .filter(({ r }) => r.width < 24 || r.height < 24)
     .map(({ e, r }) => `${e} ${r.width}x${r.height}`));
