@@ -115,18 +115,28 @@ export function mountDemo(view: DemoView): DemoHandle {
   }
 
   function recompute(): void {
+    // Phase marks (vl:*) for the benchmark; cleared first, so they never pile up.
+    for (const m of performance.getEntriesByType('mark')) if (m.name.startsWith('vl:')) performance.clearMarks(m.name);
+    performance.mark('vl:start');
     derived = model.derive(page.params);
+    performance.mark('vl:derive');
     traj = model.solve(page.params);
+    performance.mark('vl:solve');
     sampled = sampleTrajectory(traj);
+    performance.mark('vl:sample');
     notices.set('solve', traj.truncated ? [traj.truncated] : []);
     ro.update(derived);
-    for (const p of panels) p.update(page.params, derived, traj);
     panel.show(page.params);
+    performance.mark('vl:readouts');
+    for (const p of panels) p.update(page.params, derived, traj);
+    performance.mark('vl:panels');
     bar.setRange(traj.tEnd);
     t = Math.min(t, traj.tReached);
     frame = traj.at(t);
     redrawPlots();
+    performance.mark('vl:plots');
     showTime(t, true);
+    performance.mark('vl:scene');
     describe(describeState(model, page.params, derived));
   }
 
