@@ -25,7 +25,8 @@ export interface InputRecord {
   /**
    * The shell's own phases, if it marks them: `performance.mark('vl:start')` when a parameter change begins,
    * then `performance.mark('vl:<phase>')` at the end of each phase (e.g. vl:derive, vl:solve, vl:sample,
-   * vl:readouts, vl:panels, vl:plots, vl:scene). Each phase's duration is the time since the previous mark, ms.
+   * vl:readouts, vl:panels, vl:plots, vl:scene). Each phase's duration is the time since the previous mark, ms;
+   * `pre` runs from the input event to vl:start, `post` from the last mark to the end of the update.
    */
   phases?: Record<string, number>;
 }
@@ -112,8 +113,11 @@ export function instrumentPage(): void {
     rec.tSync = performance.now();
     const marks = performance.getEntriesByType('mark').filter((m) => m.name.startsWith('vl:'));
     if (marks.length > 1) {
-      rec.phases = {};
+      // 'pre': the input event to vl:start (the control, reconcile, notices); 'post': the last mark to the end
+      // of the synchronous update (whatever the shell does after its last phase: live description, URL).
+      rec.phases = { pre: marks[0].startTime - rec.tIn! };
       for (let i = 1; i < marks.length; i++) rec.phases[marks[i].name.slice(3)] = marks[i].startTime - marks[i - 1].startTime;
+      rec.phases.post = rec.tSync - marks[marks.length - 1].startTime;
     }
     for (const m of marks) performance.clearMarks(m.name);
     afterFrame((tRaf, tEnd) => {

@@ -173,6 +173,16 @@ export function markdownSection(r: Results): string {
       `${p.animation ? ok(BUDGETS.anim, p.page, f(p.animation.script.p95, 3)) : '–'} | ${p.animation ? `${p.animation.dropped} / ${p.animation.frames}` : '–'} | ${s ? ok(BUDGETS.js, p.page, kb(s.jsGzip)) : '–'} | ` +
       `${p.load ? ok(BUDGETS.load, p.page, f(p.load.file.firstFrame.median, 0)) : '–'} | ${p.load ? f(p.load.http.firstFrame.median, 0) : '–'} |`);
   }
+  const split = r.pages.filter((p) => p.latency?.normal.phases);
+  if (split.length) {
+    const names = [...new Set(split.flatMap((p) => Object.keys(p.latency!.normal.phases!)))];
+    lines.push('', 'The synchronous update by the shell\'s phase marks (unthrottled, median / p95 ms; `pre` is the control and reconcile before `vl:start`, `post` what follows the last mark):', '');
+    lines.push(`| page | ${names.join(' | ')} |`, `|---|${names.map(() => '---').join('|')}|`);
+    for (const p of split) {
+      const ph = p.latency!.normal.phases!;
+      lines.push(`| ${p.page} | ${names.map((k) => (ph[k] ? `${f(ph[k].median)} / ${f(ph[k].p95)}` : '–')).join(' | ')} |`);
+    }
+  }
   lines.push('', `Slider figures are p95 of ${r.settings.changes} keyboard steps per run unless n says fewer (a run stops at its share of the time limit on a busy machine). ` +
     'The calibration solve (a fixed Dormand–Prince run in Node, ms) at the start and the end shows how busy the machine was.');
   if (r.size) {
