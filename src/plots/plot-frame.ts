@@ -49,18 +49,27 @@ export function createPlotFrame(container: HTMLElement, title: string, xAxis: Ax
   const marks = svgEl('g', { class: 'marks', 'clip-path': `url(#${clipId})` }, svg);
   const overlay = svgEl('g', { class: 'overlay' }, svg);
   const legendG = svgEl('g', { class: 'legend' }, svg);
+  let observedWidth = 0;
+  let lastKey = '';
+  new ResizeObserver((entries) => { for (const e of entries) observedWidth = e.contentRect.width; }).observe(root);
   const frame: PlotFrame = {
     root, svg, marks, overlay,
     x: xAxis.scale === 'log' ? scaleLog() : scaleLinear(),
     y: yAxis.scale === 'log' ? scaleLog() : scaleLinear(),
     width: 0, height,
     layout(xDomain, yDomain, legend, units = {}) {
-      const width = Math.max(240, Math.floor(root.clientWidth || 480));
+      // The width comes from a ResizeObserver, not from reading layout here: a read in the middle of an update
+      // forces a synchronous reflow, which was most of a parameter change's cost.
+      if (!observedWidth) observedWidth = root.clientWidth;
+      const width = Math.max(240, Math.floor(observedWidth || 480));
       frame.width = width;
-      setAttrs(svg, { viewBox: `0 0 ${width} ${height}`, width, height });
+      const key = `${width}|${xDomain.join()}|${yDomain.join()}|${legend.map((l) => l.label).join()}|${units.x ?? ''}|${units.y ?? ''}`;
       frame.x.domain(xDomain).range([M.left, width - M.right]);
       frame.y.domain(yDomain).range([height - M.bottom, M.top]);
       if (yAxis.scale !== 'log') (frame.y as ScaleLinear<number, number>).nice(5);
+      if (key === lastKey) return; // same axes as last time: only the marks change
+      lastKey = key;
+      setAttrs(svg, { viewBox: `0 0 ${width} ${height}`, width, height });
       setAttrs(clipRect, { x: M.left, y: M.top - 2, width: width - M.left - M.right, height: height - M.top - M.bottom + 4 });
       gx.setAttribute('transform', `translate(0 ${height - M.bottom})`);
       gy.setAttribute('transform', `translate(${M.left} 0)`);
