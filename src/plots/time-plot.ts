@@ -17,6 +17,13 @@ export function timePlot(container: HTMLElement, spec: TimePlotSpec): PlotView {
   });
   const cursorLine = svgEl('line', { class: 'cursor-line' }, f.overlay);
   const dots = spec.series.map((_, i) => svgEl('circle', { r: 4.5, class: 'cursor-dot', fill: seriesStyle(i).color }, f.overlay));
+  // Direct labels: with several series, each curve's name rides beside its cursor dot (pushed apart vertically
+  // so they never overlap), so a curve is identified without the legend or its colour.
+  const tags = spec.series.length > 1 ? spec.series.map((s, i) => {
+    const t = svgEl('text', { class: 'direct-label', fill: seriesStyle(i).color }, f.overlay);
+    t.textContent = s.label;
+    return t;
+  }) : [];
   let last: PlotData | null = null;
   let fy = 1;
   return {
@@ -44,12 +51,24 @@ export function timePlot(container: HTMLElement, spec: TimePlotSpec): PlotView {
       const x = f.x(frame.t);
       const [y0, y1] = f.y.range();
       setAttrs(cursorLine, { x1: x, x2: x, y1: y0, y2: y1 });
+      const ys: { i: number; y: number }[] = [];
       spec.series.forEach((s, i) => {
         const v = frame[s.channel];
         const yv = f.y(v * fy);
         dots[i].style.display = Number.isFinite(yv) ? '' : 'none';
         setAttrs(dots[i], { cx: x, cy: Number.isFinite(yv) ? yv : 0 });
+        if (Number.isFinite(yv)) ys.push({ i, y: yv });
       });
+      if (tags.length) {
+        ys.sort((a, b) => a.y - b.y);
+        for (let k = 1; k < ys.length; k++) ys[k].y = Math.max(ys[k].y, ys[k - 1].y + 13);
+        const right = x > (f.x.range()[0] + f.x.range()[1]) / 2;
+        for (const t of tags) t.style.display = 'none';
+        for (const { i, y } of ys) {
+          tags[i].style.display = '';
+          setAttrs(tags[i], { x: right ? x - 8 : x + 8, y: y + 4, 'text-anchor': right ? 'end' : 'start' });
+        }
+      }
     },
     table() {
       const header = ['t [s]', ...spec.series.map((s) => `${s.channel}${spec.y.unit ? ` [${spec.y.unit}]` : ''}`)];
