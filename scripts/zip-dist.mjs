@@ -5,7 +5,7 @@ import { join, relative, resolve } from 'node:path';
 import { deflateRawSync } from 'node:zlib';
 
 const root = resolve(import.meta.dirname, '..');
-const dist = join(root, 'dist');
+const dist = resolve(root, process.env.VL_DIST ?? 'dist');
 const { version } = JSON.parse(readFileSync(join(root, 'package.json'), 'utf8'));
 const folder = `vibration-lab-${version}`;
 

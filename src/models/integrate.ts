@@ -22,8 +22,9 @@ export interface TimeSystem {
 
 /**
  * The largest number of integrator steps one solve may take: the dense output keeps 5·n numbers a step, so the
- * cap holds it to about 4 million numbers (32 MB) — 400 000 steps for one mass, 133 000 for three — which covers
- * every setting inside the slider ranges and ends a solve in well under a second.
+ * cap holds it to about 4 million numbers (32 MB) — 400 000 steps for one mass, 133 000 for three. That covers the
+ * slider ranges of every demo but the quarter-car's stiffest corner (an undamped 20 kg wheel on a 2 MN/m tire over a
+ * 60 s bump run, which shows its first 20 s with the notice), and ends any solve in well under a second.
  */
 export function stepCap(dimension: number): number {
   return Math.max(50_000, Math.floor(4e6 / (5 * Math.max(1, dimension))));
