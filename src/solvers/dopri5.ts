@@ -7,17 +7,27 @@
  * (solve, then scrub). Steps are capped deterministically: a solve that needs more returns what it has with
  * a reason, the same on every machine.
  *
+ * The step-size control is dopri5.f's (safety 0.9, factors 0.2–10, β = 0.04): dopri5-reference-counts.test.ts
+ * pins the accepted, rejected and evaluation counts to dopri5.f's (through SciPy) on the Arenstorf orbit.
+ * Tolerances are checked first (a zero, negative or non-finite one is a RangeError naming the option), and
+ * `event` stops the solve at the first crossing of g = 0, located on the continuous extension (event-locator.ts).
+ *
  * Where this differs from dopri5.f, on purpose:
  * - each breakpoint segment is a restart, as if DOPRI5 were called again: f is re-evaluated with the new
  *   segment index (the FSAL stage belongs to the old segment's formula), the PI memory is reset, and the step
  *   proposed before the last step was shortened to land on the breakpoint is kept;
- * - `rejected` counts every rejected step (dopri5.f skips those before the first accepted step), so that
- *   steps + rejected = attempts and evaluations = 6·attempts + 1 per segment start (+ 1 for HINIT);
+ * - `rejected` counts every rejected step (dopri5.f's NREJCT, which SciPy reports, skips those before the first
+ *   accepted step; its NSTEP counts them), so that steps + rejected = attempts and evaluations =
+ *   6·attempts + 1 per segment start (+ 1 for HINIT): the number of calls of f. dopri5.f's NFCN adds 2 at the
+ *   start even when a given h0 skips HINIT, so it counts one call more than were made;
  * - a non-finite stage is a rejection with h ← h/10; if h falls to 1e-13 of the interval the solve ends with
  *   'non-finite state'. The step-underflow test has a 10× margin
  *   over dopri5.f's (h ≥ 100 ulp of t, so the stage times t + c_i·h stay well apart).
  */
-import type { OdeOptions, OdeSolution, Rhs, SolveStats } from './ode-types.ts';
+import type { OdeEventHit, OdeOptions, OdeSolution, Rhs, SolveStats } from './ode-types.ts';
+import { DenseStore } from './dense-store.ts';
+import { checkedAtol, checkedRtol } from './dopri5-options.ts';
+import { EventLocator } from './event-locator.ts';
 
 // Butcher tableau (Dormand & Prince 1980).
 const C2 = 1 / 5, C3 = 3 / 10, C4 = 4 / 5, C5 = 8 / 9;
@@ -41,39 +51,6 @@ export const DEFAULT_RTOL = 1e-10;
 export const DEFAULT_ATOL = 1e-12;
 export const DEFAULT_MAX_STEPS = 50_000;
 
-/** Growable store of accepted steps: start time, length and 5·n dense coefficients each. */
-class DenseStore {
-  ts = new Float64Array(64);
-  hs = new Float64Array(64);
-  coef: Float64Array;
-  count = 0;
-  constructor(readonly n: number) {
-    this.coef = new Float64Array(64 * 5 * n);
-  }
-  push(t: number, h: number): Float64Array {
-    if (this.count === this.ts.length) {
-      const cap = this.ts.length * 2;
-      const ts = new Float64Array(cap); ts.set(this.ts); this.ts = ts;
-      const hs = new Float64Array(cap); hs.set(this.hs); this.hs = hs;
-      const c = new Float64Array(cap * 5 * this.n); c.set(this.coef); this.coef = c;
-    }
-    this.ts[this.count] = t;
-    this.hs[this.count] = h;
-    const off = this.count * 5 * this.n;
-    this.count++;
-    return this.coef.subarray(off, off + 5 * this.n);
-  }
-  /** Index of the step containing t (the last step whose start is ≤ t). */
-  find(t: number): number {
-    let lo = 0, hi = this.count - 1;
-    while (lo < hi) {
-      const mid = (lo + hi + 1) >> 1;
-      if (this.ts[mid] <= t) lo = mid; else hi = mid - 1;
-    }
-    return lo;
-  }
-}
-
 function weightedRms(n: number, v: Float64Array, sk: Float64Array): number {
   let s = 0;
   for (let i = 0; i < n; i++) { const q = v[i] / sk[i]; s += q * q; }
@@ -87,10 +64,8 @@ export function dopri5(f: Rhs, t0: number, y0: ArrayLike<number>, tEnd: number, 
   }
   const n = y0.length;
   const span = tEnd - t0;
-  const rtol = opts.rtol ?? DEFAULT_RTOL;
-  const atolIn = opts.atol ?? DEFAULT_ATOL;
-  const atol = new Float64Array(n);
-  for (let i = 0; i < n; i++) atol[i] = typeof atolIn === 'number' ? atolIn : atolIn[i];
+  const rtol = checkedRtol(opts.rtol ?? DEFAULT_RTOL);
+  const atol = checkedAtol(opts.atol ?? DEFAULT_ATOL, n);
   const maxSteps = opts.maxSteps ?? DEFAULT_MAX_STEPS;
   const hMax = opts.hMax !== undefined && opts.hMax > 0 ? Math.min(opts.hMax, span) : span;
   const fixed = opts.fixedStep;
@@ -122,6 +97,9 @@ export function dopri5(f: Rhs, t0: number, y0: ArrayLike<number>, tEnd: number, 
   };
 
   if (!finite(y)) truncated = `non-finite initial state at t = ${fmt(t0)}`;
+  const locator = opts.event && !truncated ? new EventLocator(opts.event, t0, y, span) : undefined;
+  const denseLast = (tq: number, out: Float64Array): Float64Array => store.evalStep(store.count - 1, tq, out);
+  let event: OdeEventHit | undefined;
 
   outer: for (let s = 0; s < segEnds.length && !truncated && span > 0; s++) {
     const seg = segBase + s;
@@ -200,8 +178,15 @@ export function dopri5(f: Rhs, t0: number, y0: ArrayLike<number>, tEnd: number, 
         }
         y.set(y1);
         k1.set(k7); // FSAL
+        const tOld = t;
         t = tNew;
         nonFinite = false;
+        event = locator?.afterStep(tOld, tNew, y, denseLast) ?? undefined;
+        if (event) {
+          t = event.t;
+          y.set(event.y);
+          break outer;
+        }
         if (hNew > hMax) hNew = hMax;
         if (reject) hNew = Math.min(hNew, h);
         reject = false;
@@ -226,20 +211,12 @@ export function dopri5(f: Rhs, t0: number, y0: ArrayLike<number>, tEnd: number, 
     tReached,
     truncated,
     stats,
+    event,
     at(tq: number, out = new Float64Array(n)): Float64Array {
       if (Number.isNaN(tq)) { out.fill(NaN); return out; }
       if (store.count === 0 || tq >= tReached) { out.set(yEnd); return out; }
       const tc = Math.max(tq, t0);
-      const i = store.find(tc);
-      const s = (tc - store.ts[i]) / store.hs[i];
-      const s1 = 1 - s;
-      const off = i * 5 * n;
-      const c = store.coef;
-      // CONTD5: y0 + s(Δy + (1−s)(b + s(c + (1−s)d))), a quartic in s that matches y, f at both ends.
-      for (let j = 0; j < n; j++) {
-        out[j] = c[off + j] + s * (c[off + n + j] + s1 * (c[off + 2 * n + j] + s * (c[off + 3 * n + j] + s1 * c[off + 4 * n + j])));
-      }
-      return out;
+      return store.evalStep(store.find(tc), tc, out);
     },
   };
 }

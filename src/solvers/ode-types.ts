@@ -27,6 +27,30 @@ export interface OdeOptions {
    * segment is shortened to land on its end). For order tests and benchmarks only: models never set it.
    */
   fixedStep?: number;
+  /** Stop at the first zero crossing of a function of the state (see OdeEvent). */
+  event?: OdeEvent;
+}
+
+/**
+ * An event: the integration stops at the first crossing of g = 0 after t0. After every accepted step the
+ * signs of g at the step's ends are compared; where they differ, the first crossing in the allowed direction is
+ * bracketed among samples of the step's continuous extension and located there by Brent's method, so a
+ * crossing is never stepped over however long the step is. A zero of g at t0 itself (a phase that starts at the event surface, e.g. from
+ * rest when g is the velocity) is not an event: the sign g takes just after t0 is the reference.
+ * Two crossings inside one step (g back to its sign at the step's end) are not seen.
+ */
+export interface OdeEvent {
+  g(t: number, y: Float64Array): number;
+  /** +1: only crossings where g increases; −1: only where it decreases; 0 (default): either. */
+  direction?: -1 | 0 | 1;
+  /** Absolute tolerance on the event time (default 1e-12 · (tEnd − t0)). */
+  tol?: number;
+}
+
+/** Where an event stopped the solve: its time and the state there (from the continuous extension). */
+export interface OdeEventHit {
+  readonly t: number;
+  readonly y: Float64Array;
 }
 
 export interface SolveStats {
@@ -40,11 +64,13 @@ export interface OdeSolution {
   readonly t0: number;
   /** The requested end time. */
   readonly tEnd: number;
-  /** The last time reached (equals tEnd unless truncated). */
+  /** The last time reached (equals tEnd unless truncated or stopped by an event, then it is the event time). */
   readonly tReached: number;
   /** false, or why the solve stopped before tEnd ('step cap of N reached at t = …', 'non-finite state at t = …'). */
   readonly truncated: false | string;
   readonly stats: SolveStats;
+  /** Set when options.event stopped the solve (then tReached = event.t and truncated is false). */
+  readonly event?: OdeEventHit;
   /** The state at any t in [t0, tReached] from the continuous extension (t is clamped to that interval). */
   at(t: number, out?: Float64Array): Float64Array;
 }
