@@ -1,0 +1,133 @@
+/**
+ * Coulomb (dry) friction with optional viscous damping (demo `friction`), SI units:
+ *   m ẍ + c ẋ + k x = Ff,  c = 2ζ√(km);  sliding: Ff = −μ m g sgn(ẋ);
+ *   at ẋ = 0 with |k x| ≤ μ m g the block sticks for good (static = kinetic coefficient), Ff = k x.
+ * A sliding phase with direction s has the constant force −s μ m g, so it is the free damped oscillation about
+ * x_e = −s·xf, xf = μ m g/k. It is integrated by our DOPRI5, one solve per phase, in the shifted variable
+ * u = x − x_e with atol scaled to that phase's own amplitude (so a small late phase is as accurate, relative to
+ * its size, as the first); the phase ends at the event ẋ = 0 (direction −s), located on the dense output.
+ * Channels x, v, Ff are right-continuous: at t = 0 and at every switch they already belong to the next phase.
+ */
+import { dopri5, DEFAULT_RTOL } from '../solvers/dopri5.ts';
+import type { OdeSolution, Rhs } from '../solvers/ode-types.ts';
+import type { Frame, Trajectory } from '../core/trajectory.ts';
+import { stepCap, truncationNotice } from './integrate.ts';
+
+export interface FrictionParams { m: number; k: number; mu: number; zeta: number; x0: number; v0: number; g: number; tEnd: number }
+
+/** An instant of rest (ẋ = 0) that ends a sliding phase, and where the block is then. */
+export interface FrictionSwitch { t: number; x: number }
+export interface FrictionStop { tStop: number; xStop: number; halfCycles: number }
+export interface FrictionResult {
+  traj: Trajectory;
+  switches: FrictionSwitch[];
+  /** When and where it sticks for good; null if it still moves at tEnd (or the solve was cut short). */
+  stop: FrictionStop | null;
+}
+
+export const FRICTION_CHANNELS = ['x', 'v', 'Ff'] as const;
+/**
+ * Most sliding phases one solve follows. Each restart allocates a dense store of its own, so this bounds memory
+ * beside the step cap; a phase of ζ < 1 lasts half a damped period, so 5000 cover 2500 cycles (the sliders need
+ * at most about 150).
+ */
+export const MAX_PHASES = 5000;
+
+export interface FrictionConstants { wn: number; Tn: number; c: number; fs: number; xf: number }
+
+export function frictionConstants(p: FrictionParams): FrictionConstants {
+  const wn = Math.sqrt(p.k / p.m);
+  const fs = p.mu * p.m * p.g; // the sliding friction force's magnitude
+  return { wn, Tn: (2 * Math.PI) / wn, c: 2 * p.zeta * Math.sqrt(p.k * p.m), fs, xf: fs / p.k };
+}
+
+/** The direction s of the phase that starts at (x, v): sgn v when moving; from rest −sgn x, or 0 if it sticks. */
+export function slideDirection(p: FrictionParams, x: number, v: number): -1 | 0 | 1 {
+  if (v !== 0) return v > 0 ? 1 : -1;
+  if (Math.abs(p.k * x) <= p.mu * p.m * p.g) return 0;
+  return x > 0 ? -1 : 1;
+}
+
+/**
+ * Whether v can return to 0 in a phase with ζ ≥ 1 that starts at (u0, v0) about its equilibrium: u is a sum of
+ * two decaying exponentials with rates r2 < r1 < 0, and v has (at most one) zero iff v0·(v0 − r2 u0) > 0. From
+ * rest it has none: the block creeps towards the band edge and never stops. Without this, v far below the
+ * integrator's tolerance could change sign in the rounding and end the phase spuriously.
+ */
+export function overdampedReturns(wn: number, zeta: number, u0: number, v0: number): boolean {
+  const r2 = -wn * (zeta + Math.sqrt(zeta * zeta - 1));
+  return v0 * (v0 - r2 * u0) > 0;
+}
+
+interface Phase { t0: number; xe: number; Ff: number; sol: OdeSolution }
+
+export function solveFriction(p: FrictionParams): FrictionResult {
+  const { wn, Tn, c, fs, xf } = frictionConstants(p);
+  const { m, k } = p;
+  const cap = stepCap(2);
+  const phases: Phase[] = [];
+  const switches: FrictionSwitch[] = [];
+  const stats = { steps: 0, rejected: 0, evaluations: 0 };
+  let t = 0, x = p.x0, v = p.v0;
+  let stuck: FrictionSwitch | null = null;
+  let cut: string | false = false;
+  let tReached = p.tEnd;
+  for (;;) {
+    const s = slideDirection(p, x, v);
+    if (s === 0) { stuck = { t, x }; break; }
+    if (t >= p.tEnd) break;
+    if (phases.length >= MAX_PHASES) { cut = 'step cap'; tReached = t; break; }
+    // With μ = 0 nothing switches at ẋ = 0: one phase (no events) covers the window.
+    const xe = p.mu === 0 ? 0 : -s * xf;
+    const u0 = x - xe;
+    const amp = Math.max(Math.hypot(u0, v / wn), 1e-100);
+    const rhs: Rhs = (_t, y, d) => { d[0] = y[1]; d[1] = -(c * y[1] + k * y[0]) / m; };
+    const stops = p.mu > 0 && (p.zeta < 1 || overdampedReturns(wn, p.zeta, u0, v));
+    const sol = dopri5(rhs, t, [u0, v], p.tEnd, {
+      rtol: DEFAULT_RTOL,
+      atol: [1e-12 * amp, 1e-12 * amp * wn],
+      maxSteps: Math.max(0, cap - stats.steps - stats.rejected),
+      event: stops ? { g: (_t, y) => y[1], direction: s > 0 ? -1 : 1, tol: 1e-12 * Tn } : undefined,
+    });
+    stats.steps += sol.stats.steps; stats.rejected += sol.stats.rejected; stats.evaluations += sol.stats.evaluations;
+    phases.push({ t0: t, xe, Ff: fs === 0 ? 0 : -s * fs, sol });
+    if (sol.truncated) { cut = sol.truncated; tReached = sol.tReached; break; }
+    if (!sol.event) break;
+    t = sol.event.t;
+    x = xe + sol.event.y[0];
+    v = 0;
+    switches.push({ t, x });
+  }
+  const truncated = cut ? truncationNotice(cut, tReached, { tEnd: p.tEnd, shortestPeriod: p.zeta < 1 ? Tn : undefined }, cap) : false;
+  const stop = stuck && !cut ? { tStop: stuck.t, xStop: stuck.x, halfCycles: switches.length } : null;
+  return { traj: phaseTrajectory(p, phases, stuck, tReached, truncated, stats), switches, stop };
+}
+
+function phaseTrajectory(
+  p: FrictionParams, phases: Phase[], stuck: FrictionSwitch | null, tReached: number, truncated: false | string,
+  stats: { steps: number; rejected: number; evaluations: number },
+): Trajectory {
+  const y = new Float64Array(2);
+  return {
+    t0: 0, tEnd: p.tEnd, tReached, truncated, channels: FRICTION_CHANNELS, stats,
+    at(tq: number): Frame {
+      if (Number.isNaN(tq)) return { t: NaN, x: NaN, v: NaN, Ff: NaN };
+      const t = Math.min(Math.max(tq, 0), tReached);
+      if (stuck && !(t < stuck.t)) return { t, x: stuck.x, v: 0, Ff: p.k * stuck.x };
+      const ph = phases[lastStartingBy(phases, t)];
+      if (!ph) return { t, x: p.x0, v: p.v0, Ff: 0 }; // tEnd ≤ 0: nothing was solved
+      ph.sol.at(t, y);
+      return { t, x: ph.xe + y[0], v: y[1], Ff: ph.Ff };
+    },
+  };
+}
+
+/** Index of the last phase that starts at or before t (so a switch instant belongs to the phase it starts). */
+function lastStartingBy(phases: readonly Phase[], t: number): number {
+  let lo = 0, hi = phases.length - 1;
+  while (lo < hi) {
+    const mid = (lo + hi + 1) >> 1;
+    if (phases[mid].t0 <= t) lo = mid; else hi = mid - 1;
+  }
+  return lo;
+}
