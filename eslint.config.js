@@ -1,8 +1,13 @@
-// Lint: typescript-eslint's recommended rules, and the import boundary of the architecture — nothing under
-// src/solvers, src/models or src/core touches the DOM, d3-selection, KaTeX or the view folders.
+// Lint: typescript-eslint's recommended rules, and the layers of the architecture (build/eslint-layers.js: who
+// may import whom, and no devDependency in shipped code); nothing under src/solvers, src/models, src/core or a
+// demo's definition or text touches the DOM, d3-selection or KaTeX.
 import tseslint from 'typescript-eslint';
+import layers from './build/eslint-layers.js';
 
-const pure = ['src/solvers/**/*.ts', 'src/models/**/*.ts', 'src/core/**/*.ts'];
+const pure = ['src/solvers/**/*.ts', 'src/models/**/*.ts', 'src/core/**/*.ts', 'src/dom/**/*.ts',
+  'src/demos/**/definition*.ts', 'src/demos/**/*-definition*.ts', 'src/demos/**/text*.ts', 'src/demos/**/*-text.ts',
+  'src/demos/*/card.ts', 'src/demos/registry.ts'];
+const domFree = pure.filter((g) => !g.startsWith('src/dom'));
 
 export default tseslint.config(
   { ignores: ['dist/**', 'release/**', '.cache/**', 'node_modules/**', 'test-results/**', 'playwright-report/**', 'bench/tmp/**'] },
@@ -19,7 +24,12 @@ export default tseslint.config(
     rules: { 'no-console': 'off' },
   },
   {
-    files: pure,
+    files: ['src/**/*.ts'],
+    plugins: { vl: layers },
+    rules: { 'vl/layers': 'error' },
+  },
+  {
+    files: domFree,
     rules: {
       'no-restricted-imports': ['error', {
         paths: [
@@ -27,7 +37,6 @@ export default tseslint.config(
           { name: 'katex', message: 'KaTeX is rendered at build time (build/tex.ts), never in the physics.' },
         ],
         patterns: [
-          { group: ['**/ui/**', '**/scene/**', '**/plots/**', '**/shell/**', '**/pages/**', '**/demos/**/view*'], message: 'solvers, models and core never import the view side.' },
           { group: ['katex/*', 'd3-axis', 'd3-selection/*'], message: 'no DOM or KaTeX in the physics.' },
         ],
       }],

@@ -9,6 +9,7 @@ import { defineConfig, type UserConfig } from 'vite';
 import { resolve } from 'node:path';
 import { pagesPlugin, classicScriptsPlugin, katexWoff2Plugin } from './build/pages-plugin.ts';
 import { pageIds } from './build/page-list.ts';
+import { generatedPagesPlugin, writePages } from './build/generated-pages.ts';
 import { noticesPlugin } from './build/notices-plugin.ts';
 
 const root = import.meta.dirname;
@@ -19,6 +20,7 @@ function envName(page: string): string {
   return `page_${page.replace(/[^A-Za-z0-9]/g, '_')}`;
 }
 
+writePages();
 const environments: NonNullable<UserConfig['environments']> = {};
 for (const page of pageIds) {
   environments[envName(page)] = {
@@ -39,7 +41,7 @@ for (const page of pageIds) {
 
 export default defineConfig({
   base: './',
-  plugins: [pagesPlugin(), classicScriptsPlugin(), katexWoff2Plugin(), noticesPlugin()],
+  plugins: [generatedPagesPlugin(), pagesPlugin(), classicScriptsPlugin(), katexWoff2Plugin(), noticesPlugin()],
   server: { open: false },
   build: { target: 'es2022', sourcemap: process.env.VL_SOURCEMAP === '1' },
   environments,

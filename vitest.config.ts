@@ -2,8 +2,11 @@ import { defineConfig } from 'vitest/config';
 
 export default defineConfig({
   test: {
-    include: ['src/**/*.test.ts', 'scripts/**/*.test.ts'],
+    // Unit tests sit beside the code; the property tests, test support and the benchmark's own tests in tests/.
+    include: ['src/**/*.test.ts', 'tests/**/*.test.ts', 'scripts/**/*.test.ts', 'build/**/*.test.ts'],
     environment: 'node',
     testTimeout: 60_000,
+    // fast-check's seed fixed per test (random only under VL_FULL=1): tests/support/fixed-seeds.ts.
+    setupFiles: ['tests/support/fixed-seeds.ts'],
   },
 });

@@ -1,8 +1,12 @@
-/** The pages the build writes: the gallery and one per demo of the registry that has its page file. */
-import { existsSync } from 'node:fs';
-import { resolve } from 'node:path';
+/**
+ * The pages the build writes: one per demo of the registry, plus the pages that are not demos (listed here,
+ * apart). Nothing else makes a page: adding a demo to the registry adds its page, its entry and its card.
+ */
 import { demos } from '../src/demos/registry.ts';
 
-const root = resolve(import.meta.dirname, '..');
+/** Pages that are not demos: the gallery and the verification page (the published test evidence). */
+export const NON_DEMO_PAGES: readonly string[] = ['index', 'verification'];
 
-export const pageIds: readonly string[] = ['index', ...demos.map((d) => d.id).filter((id) => existsSync(resolve(root, `${id}.html`)))];
+export const demoIds: readonly string[] = demos.map((d) => d.id);
+
+export const pageIds: readonly string[] = [...NON_DEMO_PAGES, ...demoIds];

@@ -5,7 +5,8 @@
 import type { Plugin } from 'vite';
 import { basename } from 'node:path';
 import { demos, findDemo } from '../src/demos/registry.ts';
-import { demoBody, galleryBody, headExtras } from './templates.ts';
+import { demoBody, galleryBody, headExtras, verificationPage } from './templates.ts';
+import { NON_DEMO_PAGES } from './page-list.ts';
 
 export function pagesPlugin(): Plugin {
   let isBuild = false;
@@ -18,9 +19,9 @@ export function pagesPlugin(): Plugin {
       order: 'pre',
       handler(html, ctx) {
         const page = basename(ctx.filename, '.html');
-        const model = page === 'index' ? undefined : findDemo(page);
-        if (page !== 'index' && !model) throw new Error(`page ${page}.html has no demo in src/demos/registry.ts`);
-        const body = model ? demoBody(model) : galleryBody(demos);
+        const model = NON_DEMO_PAGES.includes(page) ? undefined : findDemo(page);
+        if (!NON_DEMO_PAGES.includes(page) && !model) throw new Error(`page ${page}.html has no demo in src/demos/registry.ts`);
+        const body = model ? demoBody(model) : page === 'verification' ? verificationPage() : galleryBody(demos);
         return html
           .replace('<!--vl:head-->', headExtras(model, isBuild))
           .replace('<!--vl:page-->', body);

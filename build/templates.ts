@@ -1,11 +1,16 @@
 /** Static HTML of the site chrome, the demo pages and the gallery, rendered at build time. */
-import type { DemoModel } from '../src/core/demo-model.ts';
+import type { AnyDemo as DemoModel } from '../src/core/demo-model.ts';
 import { CATEGORY_TITLES, type Category } from '../src/core/demo-text.ts';
-import { VERSION } from '../src/core/version.ts';
+import { readFileSync } from 'node:fs';
+import { resolve } from 'node:path';
+
 import { renderTexIn, tex } from './tex.ts';
-import { msg } from '../src/i18n/messages.ts';
-import { cardDrawing } from './card-drawings.ts';
+import { msg } from '../src/core/i18n/messages.ts';
 import { pageIds } from './page-list.ts';
+import { verificationBody } from './verification-page.ts';
+
+/** Read from package.json here (the app's src/core/version.ts imports the JSON, which Node's loader of this config warns about). */
+const VERSION: string = (JSON.parse(readFileSync(resolve(import.meta.dirname, '../package.json'), 'utf8')) as { version: string }).version;
 
 export const CSP = [
   "default-src 'self'",
@@ -43,7 +48,17 @@ function footer(): string {
   <span>Vibration Lab <span class="version">v${esc(VERSION)}</span></span>
   <span>Open source (MIT). The topics follow the 2012 Mathematica CDF vibration demonstrations that these pages replace.</span>
   <span>No cookies, no tracking, no requests leave this page.</span>
+  <span><a href="verification.html">How the demos are checked</a></span>
 </footer>`;
+}
+
+/** The verification page: the published evidence inside the site chrome. */
+export function verificationPage(): string {
+  return `${header('How the demos are checked')}
+<main class="gallery verification-page" id="main">
+${verificationBody()}
+</main>
+${footer()}`;
 }
 
 export function demoBody(model: DemoModel): string {
@@ -78,6 +93,7 @@ export function demoBody(model: DemoModel): string {
         <div class="about-body">${renderTexIn(t.about)}</div>
         <h3>${msg.differences}</h3>
         <ul class="differences">${diffs}</ul>
+        <p class="verified"><a href="verification.html#ev-ref">How this demo is checked</a> against independent exact answers.</p>
       </details>
     </aside>
   </div>
@@ -93,7 +109,7 @@ export function galleryBody(list: readonly DemoModel[]): string {
     if (!items.length) return '';
     const cards = items.map((d) => `<li class="card">
       <a href="${esc(d.id)}.html">
-        <span class="card-drawing" aria-hidden="true">${cardDrawing(d.id)}</span>
+        <span class="card-drawing" aria-hidden="true">${cardSvg(d.text?.card ?? '')}</span>
         <span class="card-title">${esc(d.title)}</span>
         <span class="card-summary">${esc(d.text?.summary ?? '')}</span>
         <span class="card-topics">${(d.text?.topics ?? []).map((x) => `<span class="topic">${esc(x)}</span>`).join(' ')}</span>
@@ -110,6 +126,10 @@ export function galleryBody(list: readonly DemoModel[]): string {
   ${sections}
 </main>
 ${footer()}`;
+}
+
+function cardSvg(inner: string): string {
+  return `<svg viewBox="0 0 120 80" width="120" height="80" focusable="false">${inner}</svg>`;
 }
 
 function pageExists(id: string): boolean {

@@ -4,9 +4,9 @@
 // 1. Builds the site when the build is missing or older than its sources (--build=auto, the default;
 //    --build=always / never). The build goes to VL_DIST (default dist/). With VL_DIST set only `vite build`
 //    runs: scripts/zip-dist.mjs always zips dist/, so the zip figure is computed for this build instead.
-// 2. Bundles the TypeScript parts (src/bench/) once with Vite into .cache/bench/, as scripts/sim.mjs does for
+// 2. Bundles the TypeScript parts (tests/bench/) once with Vite into .cache/bench/, as scripts/sim.mjs does for
 //    the CLI (Node 20 cannot run .ts), rebuilt only when a source is newer than the bundle.
-// 3. Serves the build over http with scripts/serve-dist.mjs on a free port, runs src/bench/main.ts, prints the
+// 3. Serves the build over http with scripts/serve-dist.mjs on a free port, runs tests/bench/main.ts, prints the
 //    tables, writes bench/results.json (--out=FILE) and, with --readme, the README's "Benchmark" section.
 // Options: --only=size,latency,animation,load,wp,heavy  --pages=free,beam  --changes=200  --anim-seconds=5
 //          --loads=3  --profile (unminified build in <dist>-profile, profiles where a budget is over)
@@ -98,7 +98,7 @@ async function ensureBundle() {
   await build({
     configFile: false, root, logLevel: 'silent',
     build: {
-      ssr: join(root, 'src/bench/main.ts'), outDir: tmp, emptyOutDir: true, minify: false,
+      ssr: join(root, 'tests/bench/main.ts'), outDir: tmp, emptyOutDir: true, minify: false,
       rollupOptions: { output: { entryFileNames: 'main.mjs', format: 'es' } },
     },
   });

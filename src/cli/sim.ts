@@ -9,7 +9,8 @@ import { parseNumber, type Params } from '../core/param.ts';
 import { sampleGrid } from '../core/trajectory.ts';
 import { toCsv } from '../core/csv.ts';
 import { VERSION } from '../core/version.ts';
-import type { DemoModel, DerivedValue } from '../core/demo-model.ts';
+import { channelsOf, type DerivedValue, type ShapeDemo } from '../core/demo-model.ts';
+import { applyLimits } from '../core/cross-key-limits.ts';
 import { clip } from '../core/clip.ts';
 
 export interface Io {
@@ -24,7 +25,8 @@ class UsageError extends Error {}
 
 export function runSim(argv: readonly string[], io: Io): number {
   try {
-    io.out(simulate(argv));
+    // A truncated CSV run says why on stderr (the CSV itself keeps the spec's columns); the exit status stays 0.
+    io.out(simulate(argv, (note) => io.err(`sim: note: ${note}`)));
     return 0;
   } catch (e) {
     if (e instanceof UsageError) {
@@ -36,7 +38,7 @@ export function runSim(argv: readonly string[], io: Io): number {
   }
 }
 
-function simulate(argv: readonly string[]): string {
+function simulate(argv: readonly string[], warn: (note: string) => void): string {
   const [id, ...rest] = argv;
   if (!id || id.startsWith('-')) throw new UsageError(`give a demo id first: ${demos.map((d) => d.id).join(', ')}`);
   const model = findDemo(id);
@@ -67,12 +69,10 @@ function simulate(argv: readonly string[]): string {
   }
   const r = resolveParams(model, pairs);
   if (r.errors.length) throw new UsageError(r.errors[0]);
-  let params: Params = r.params;
-  if (model.reconcile) {
-    const rec = model.reconcile(params);
-    if (rec.notices.length) throw new UsageError(rec.notices[0]);
-    params = rec.params;
-  }
+  const limited = applyLimits(model, r.params, 'strict');
+  if (limited.errors.length) throw new UsageError(limited.errors[0]);
+  const params: Params = limited.params;
+  const limitNotes = limited.notices;
   const format = opts.get('format') ?? 'json';
   if (format !== 'json' && format !== 'csv') throw new UsageError(`--format must be json or csv, not "${clip(format)}"`);
 
@@ -81,16 +81,19 @@ function simulate(argv: readonly string[]): string {
   const dtRaw = opts.get('dt');
   const dt = dtRaw === undefined ? 0.01 : parseNumber(dtRaw);
   if (dt === null || !(dt > 0)) throw new UsageError(`--dt must be a positive number of seconds, not "${clip(dtRaw ?? '')}"`);
-  const tEnd = Number(params.tEnd);
+  const tEnd = typeof params.tEnd === 'number' ? params.tEnd : 0;
   if (tEnd / dt + 1 > MAX_SAMPLES) throw new UsageError(`--dt=${dtRaw} gives ${Math.floor(tEnd / dt) + 1} samples over ${tEnd} s; at most ${MAX_SAMPLES} are printed (use a larger --dt)`);
   if (opts.has('points')) throw new UsageError(`--points applies to shape demos (beam) only; use --dt for ${model.id}`);
 
   const derived = model.derive(params);
   const traj = model.solve(params);
   const { t, series } = sampleGrid(traj, dt, tEnd);
-  const notes = [...derived.notes];
+  const notes = [...limitNotes, ...derived.notes];
   if (traj.truncated) notes.push(traj.truncated);
-  if (format === 'csv') return toCsv(model.channels, t, series);
+  if (format === 'csv') {
+    if (traj.truncated) warn(traj.truncated);
+    return toCsv(channelsOf(model, params), t, series);
+  }
   return json({
     demo: model.id,
     version: VERSION,
@@ -103,13 +106,13 @@ function simulate(argv: readonly string[]): string {
   });
 }
 
-function shapeOutput(model: DemoModel, params: Params, opts: Map<string, string>, format: string): string {
+function shapeOutput(model: ShapeDemo, params: Params, opts: Map<string, string>, format: string): string {
   const pRaw = opts.get('points');
   const points = pRaw === undefined ? 101 : parseNumber(pRaw);
   if (points === null || !Number.isInteger(points) || points < 2 || points > 100_001) throw new UsageError(`--points must be an integer from 2 to 100001, not "${clip(pRaw ?? '')}"`);
   if (opts.has('dt') || opts.has('t-end')) throw new UsageError(`${model.id} is a mode-shape demo; --dt and --t-end do not apply (use --points)`);
   const derived = model.derive(params);
-  const s = model.shape!(params, points);
+  const s = model.shape(params, points);
   if (format === 'csv') {
     const keys = Object.keys(s.series);
     const rows = [['x [m]', ...keys.map((k) => `${k} [-]`)].join(',')];

@@ -8,3 +8,12 @@ describe('clip', () => {
     expect(clip('k=5')).toBe('k=5');
   });
 });
+
+describe('clip neutralises what could disguise a message', () => {
+  it('escapes bidirectional controls and zero-width characters', () => {
+    expect(clip('k\u202e=5')).toBe('k\\u202e=5');
+    expect(clip('\u2066a\u2069')).toBe('\\u2066a\\u2069');
+    expect(clip('a\u200bb\u200dc\ufeff')).toBe('a\\u200bb\\u200dc\\ufeff');
+    expect(clip('ζ = 0.5 π')).toBe('ζ = 0.5 π');
+  });
+});

@@ -32,4 +32,6 @@ export interface DemoText {
   tryThis?: readonly TryThis[];
   /** Instructor note: learning goals and a suggested assignment (HTML). */
   instructor?: string;
+  /** The gallery card's line drawing: inner SVG of a 120×80 box (src/demos/<id>/card.ts). */
+  card: string;
 }

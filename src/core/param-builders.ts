@@ -21,26 +21,26 @@ export function interval(s: string): { min: Bound; max: Bound } {
   return { min: { value: a, open: m[1] === '(' }, max: { value: b, open: m[4] === ')' } };
 }
 
-export function num(
-  key: string,
+export function num<const K extends string>(
+  key: K,
   label: string,
   symbol: string,
   unit: string,
   slider: [number, number],
   dflt: number,
   valid: string,
-  extra: Partial<NumberParam> = {},
-): NumberParam {
+  extra: Partial<Omit<NumberParam, 'key'>> = {},
+): NumberParam<K> {
   return { kind: 'number', key, label, symbol, unit, slider, default: dflt, ...interval(valid), ...extra };
 }
 
-export function words(
-  key: string,
+export function words<const K extends string, const W extends string>(
+  key: K,
   label: string,
-  list: readonly string[],
-  dflt: string,
-  wordLabels?: Record<string, string>,
-  extra: Partial<WordParam> = {},
-): WordParam {
+  list: readonly W[],
+  dflt: NoInfer<W>,
+  wordLabels?: Partial<Record<W, string>>,
+  extra: Partial<Omit<WordParam<K, W>, 'key' | 'words' | 'default'>> = {},
+): WordParam<K, W> {
   return { kind: 'word', key, label, words: list, default: dflt, wordLabels, ...extra };
 }

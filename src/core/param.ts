@@ -10,9 +10,9 @@ export interface Bound {
   open?: boolean;
 }
 
-export interface NumberParam {
+export interface NumberParam<K extends string = string> {
   kind: 'number';
-  key: string;
+  key: K;
   /** Plain-text label, e.g. "Mass". */
   label: string;
   /** Symbol shown beside the label, plain Unicode, e.g. "m", "ζ", "θ₀". */
@@ -31,28 +31,46 @@ export interface NumberParam {
   integer?: boolean;
   /** One-line help text for the control. */
   help?: string;
+  /**
+   * A cross-key limit: this value may not exceed the value of another key (a ≤ L, me ≤ m, j ≤ N). The spec's
+   * rule (near its top): `clamp: 'always'` clamps everywhere with a notice (j, r ≤ N); otherwise the CLI and the
+   * embed API refuse a value over the limit, and a URL, typed entry or a change of the other key clamps it.
+   */
+  atMost?: {
+    key: string;
+    clamp?: 'always';
+    /** The limit holds only when these word parameters have these values (me ≤ m for `excitation=unbalance`). */
+    when?: Readonly<Record<string, string>>;
+  };
 }
 
-export interface WordParam {
+export interface WordParam<K extends string = string, W extends string = string> {
   kind: 'word';
-  key: string;
+  key: K;
   label: string;
   symbol?: string;
-  words: readonly string[];
+  words: readonly W[];
   /** Display names of the words, e.g. { 'half-sine': 'Half sine' }. */
-  wordLabels?: Readonly<Record<string, string>>;
-  default: string;
+  wordLabels?: Readonly<Partial<Record<W, string>>>;
+  default: W;
   help?: string;
 }
 
 export type ParamDesc = NumberParam | WordParam;
 export type ParamValue = number | string;
+/** Parameters of some demo, keys erased (the shell, the URL codec and the CLI see every demo this way). */
 export type Params = Record<string, ParamValue>;
 
-export function defaults(descs: readonly ParamDesc[]): Params {
+/** The value type a descriptor describes: its words for a word parameter, else a number. */
+export type ValueOf<D> = D extends WordParam<string, infer W> ? W : number;
+
+/** The typed parameters of a descriptor list: `{ m: number; shape: 'rect' | 'ramp'; … }`. */
+export type ParamsOf<L extends readonly ParamDesc[]> = { [D in L[number] as D['key']]: ValueOf<D> };
+
+export function defaults<L extends readonly ParamDesc[]>(descs: L): ParamsOf<L> {
   const p: Params = {};
   for (const d of descs) p[d.key] = d.default;
-  return p;
+  return p as ParamsOf<L>;
 }
 
 export function formatBound(d: NumberParam): string {
@@ -98,11 +116,28 @@ export function checkValue(d: ParamDesc, raw: unknown): Checked {
     if (d.words.includes(s)) return { ok: true, value: s };
     return { ok: false, message: `${d.key}: "${clip(String(raw))}" is not allowed; use ${describeRange(d)}` };
   }
-  const x = typeof raw === 'number' ? raw : parseNumber(String(raw));
-  if (x === null || !inRange(d, x)) {
-    return { ok: false, message: `${d.key}: "${clip(String(raw))}" is outside the valid range; ${d.key} must be ${describeRange(d)}` };
+  const text = String(raw);
+  if (typeof raw !== 'number' && isAmbiguousNumber(text)) {
+    return { ok: false, message: `${d.key}: "${clip(text)}" is ambiguous (a thousands separator or a decimal comma?); write it without the comma, e.g. 1000 or 1.5; ${d.key} must be ${describeRange(d)}` };
+  }
+  const x = typeof raw === 'number' ? raw : parseNumber(text);
+  if (x === null || (typeof raw === 'number' && !Number.isFinite(raw))) {
+    return { ok: false, message: `${d.key}: "${clip(text)}" is not a number; ${d.key} must be ${describeRange(d)}` };
+  }
+  if (!inRange(d, x)) {
+    const why = d.integer && !Number.isInteger(x) ? 'is not a whole number' : 'is outside the valid range';
+    return { ok: false, message: `${d.key}: "${clip(text)}" ${why}; ${d.key} must be ${describeRange(d)}` };
   }
   return { ok: true, value: x };
+}
+
+/**
+ * "1,000" could be a thousand (a thousands separator) or one (a decimal comma): refused rather than guessed.
+ * A comma with exactly three digits after it and one to three non-zero-led digits before it is ambiguous;
+ * "0,005" and "2,5" are decimal commas.
+ */
+export function isAmbiguousNumber(s: string): boolean {
+  return /^\s*[+-]?[1-9]\d{0,2}(,\d{3})+\s*$/.test(s);
 }
 
 const NUMBER = /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i;

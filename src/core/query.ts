@@ -3,11 +3,21 @@
  * embed link. Parsing never throws and always ends in a valid state; every refused value is reported.
  */
 import type { DemoModel } from './demo-model.ts';
+import { applyLimits } from './cross-key-limits.ts';
 import { defaults, parseNumber, type Params } from './param.ts';
 import { resolveParams } from './resolve.ts';
 import { clip } from './clip.ts';
 
 /** Page options that are not physics parameters (they never collide with a spec key). */
+/** The words each page option accepts (fuzz takes any short word). */
+const OPTION_WORDS: Readonly<Record<string, readonly string[]>> = {
+  theme: ['auto', 'light', 'dark', 'projector'],
+  angle: ['rad', 'deg'],
+  freq: ['rads', 'Hz'],
+  damping: ['ratio', 'percent'],
+  play: ['0', '1'],
+};
+
 export const RESERVED = ['t', 'embed', 'lock', 'controls', 'theme', 'fuzz', 'angle', 'freq', 'damping', 'play'] as const;
 
 export interface PageState {
@@ -47,12 +57,9 @@ export function parseQuery(model: DemoModel, search: string): ParsedQuery {
   const reserved = new Set<string>(RESERVED);
   const r = resolveParams(model, entries, defaults(model.params), reserved);
   notices.push(...r.errors.map((e) => `Link: ${e}. The default is used.`));
-  let params = r.params;
-  if (model.reconcile) {
-    const rec = model.reconcile(params);
-    params = rec.params;
-    notices.push(...rec.notices);
-  }
+  const limited = applyLimits(model, r.params, 'lenient');
+  const params = limited.params;
+  notices.push(...limited.notices);
   const state: PageState = { params, t: null, embed: false, lock: [], hideControls: false, options: {} };
   const first = (k: string): string | null => sp.get(k);
   const tRaw = first('t');
@@ -72,8 +79,10 @@ export function parseQuery(model: DemoModel, search: string): ParsedQuery {
   }
   for (const k of ['theme', 'angle', 'freq', 'damping', 'fuzz', 'play']) {
     const v = first(k);
-    if (v !== null && /^[A-Za-z0-9_-]{1,24}$/.test(v)) state.options[k] = v;
-    else if (v !== null) notices.push(`Link: ${k} "${clip(v)}" is not understood.`);
+    if (v === null) continue;
+    const allowed = OPTION_WORDS[k];
+    if (/^[A-Za-z0-9_-]{1,24}$/.test(v) && (!allowed || allowed.includes(v))) state.options[k] = v;
+    else notices.push(`Link: ${k} "${clip(v)}" is not understood${allowed ? ` (use ${allowed.join(', ')})` : ''}; the default is used.`);
   }
   return { state, notices };
 }

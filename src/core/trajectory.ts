@@ -2,7 +2,6 @@
  * A solved trajectory: named channels that can be read at any time t (dense output), so the clock and the
  * scrubber only look values up ("solve, then scrub").
  */
-import type { OdeSolution, SolveStats } from '../solvers/ode-types.ts';
 
 export interface ChannelDesc {
   key: string;
@@ -14,6 +13,13 @@ export interface ChannelDesc {
 
 /** Channel values at one instant; `t` is always present. */
 export type Frame = Readonly<Record<string, number>> & { readonly t: number };
+
+/** Work counts of the solve behind a trajectory (the integrator's accepted and rejected steps, f evaluations). */
+export interface SolveStats {
+  steps: number;
+  rejected: number;
+  evaluations: number;
+}
 
 export interface Trajectory {
   readonly t0: number;
@@ -27,40 +33,6 @@ export interface Trajectory {
   readonly stats?: SolveStats;
   /** Every channel at t (t clamped to [t0, tReached]). */
   at(t: number): Frame;
-}
-
-/** Maps an ODE state to channel values (in `channels` order). */
-export type ChannelMap = (t: number, y: Float64Array, out: number[], segment: number) => void;
-
-/**
- * Wrap an ODE solution as a Trajectory. `segmentOf(t)` tells which breakpoint interval t lies in, so that a
- * channel with a jump (a rectangular load) is right-continuous, like the force itself.
- */
-export function fromOde(
-  sol: OdeSolution,
-  channels: readonly string[],
-  map: ChannelMap,
-  segmentOf: (t: number) => number = () => 0,
-  truncated: false | string = sol.truncated,
-): Trajectory {
-  const y = new Float64Array(sol.dimension);
-  const vals: number[] = new Array(channels.length).fill(0);
-  return {
-    t0: sol.t0,
-    tEnd: sol.tEnd,
-    tReached: sol.tReached,
-    truncated,
-    channels,
-    stats: sol.stats,
-    at(t: number): Frame {
-      const tc = Math.min(Math.max(t, sol.t0), sol.tReached);
-      sol.at(tc, y);
-      map(tc, y, vals, segmentOf(tc));
-      const f: Record<string, number> = { t: tc };
-      for (let i = 0; i < channels.length; i++) f[channels[i]] = vals[i];
-      return f as Frame;
-    },
-  };
 }
 
 /** A trajectory given by a closed-form function of t (e.g. a beam mode oscillating). */

@@ -1,8 +1,8 @@
 /**
  * Every demo, in gallery order. The gallery, the pages, the CLI and the generated tests read this list:
- * adding a demo is one folder under src/demos, one page and one line here.
+ * adding a demo is one folder under src/demos and one line here (its page, entry and card are generated).
  */
-import type { DemoModel } from '../core/demo-model.ts';
+import type { AnyDemo as DemoModel } from '../core/demo-model.ts';
 import { free } from './free/definition.ts';
 import { pulse } from './pulse/definition.ts';
 import { base } from './base/definition.ts';

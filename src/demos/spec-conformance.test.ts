@@ -5,12 +5,13 @@
  */
 import { describe, it, expect } from 'vitest';
 import { readFileSync } from 'node:fs';
-import { resolve } from 'node:path';
 import { demos } from './registry.ts';
 import { interval } from '../core/param-builders.ts';
 import { parseNumber } from '../core/param.ts';
+import { sharedPath } from '../../tests/support/shared-dir.ts';
+import { PENDING_ADDITIONS, PENDING_SECTIONS } from '../../tests/support/spec-pending.ts';
 
-const spec = readFileSync(resolve(__dirname, '../../../shared/spec/demos.md'), 'utf8');
+const spec = readFileSync(sharedPath('spec', 'demos.md'), 'utf8');
 
 function section(id: string): string {
   const start = spec.indexOf(`\n## ${id} — `);
@@ -101,5 +102,43 @@ describe('three-dof keys (given in prose) are two-dof\'s pattern for three masse
     const keys = ['m', 'k', 'c'].flatMap((s) => [1, 2, 3].map((i) => `${s}${i}`)).concat([1, 2, 3].map((i) => `x${i}0`), [1, 2, 3].map((i) => `v${i}0`), ['tEnd']);
     expect(three.params.map((d) => d.key).sort()).toEqual(keys.sort());
     expect(three.params.find((d) => d.key === 'x10')!.default).toBe(0.1);
+  });
+});
+
+/** Every "Added" block of the spec: where it is (the demo section, or 'cli') and the words that follow. */
+function addedBlocks(): { section: string; text: string }[] {
+  const out: { section: string; text: string }[] = [];
+  for (const m of spec.matchAll(/(?:^|\n)(?:- )?Added\b(?: —)?\s*([^\n]*(?:\n(?!\n|##|- |Added)[^\n]*)*)/g)) {
+    const before = spec.slice(0, m.index);
+    const heading = [...before.matchAll(/\n## ([a-z-]+)(?: — |\s)/g)].at(-1)?.[1] ?? '';
+    out.push({ section: heading === 'Command-line' || heading === '' ? 'cli' : heading, text: m[1] });
+  }
+  return out;
+}
+
+describe('the spec as it grows', () => {
+  const registered = new Set(demos.map((d) => d.id));
+  const sections = [...spec.matchAll(/\n## ([a-z][a-z-]*) — /g)].map((m) => m[1]);
+
+  it('every demo section of the spec is registered or listed as pending (and no pending one is registered)', () => {
+    for (const id of sections) expect(registered.has(id) || id in PENDING_SECTIONS, `spec section ${id}`).toBe(true);
+    for (const id of Object.keys(PENDING_SECTIONS)) expect(registered.has(id), `${id} is registered: remove it from PENDING_SECTIONS`).toBe(false);
+  });
+
+  it('every "Added" block is built (its names exist) or listed as pending', () => {
+    const blocks = addedBlocks();
+    expect(blocks.length).toBeGreaterThanOrEqual(PENDING_ADDITIONS.length);
+    for (const p of PENDING_ADDITIONS) expect(blocks.some((b) => b.text.startsWith(p.starts)), `pending block "${p.starts}" is in the spec`).toBe(true);
+    for (const b of blocks) {
+      if (PENDING_ADDITIONS.some((p) => b.text.startsWith(p.starts))) continue;
+      const model = demos.find((d) => d.id === b.section);
+      expect(model, `an unlisted Added block in ${b.section}: "${b.text.slice(0, 60)}…" — build it or list it in tests/support/spec-pending.ts`).toBeDefined();
+      if (!model) continue;
+      const p0 = Object.fromEntries(model.params.map((d) => [d.key, d.default]));
+      const d0 = model.derive(p0).values;
+      const known = new Set([...model.params.map((d) => d.key), ...model.channels.map((c) => c.key), ...Object.keys(d0)]);
+      for (const v of Object.values(d0)) if (v && typeof v === 'object' && !Array.isArray(v)) for (const k of Object.keys(v)) known.add(k);
+      for (const n of [...b.text.matchAll(/`([A-Za-z][A-Za-z0-9]*)`/g)].map((x) => x[1])) expect(known.has(n), `${b.section}: added name ${n}`).toBe(true);
+    }
   });
 });

@@ -2,10 +2,10 @@ import { describe, expect, test } from 'vitest';
 import { absorberEnvelope } from './absorber-envelope.ts';
 import { absorber } from '../demos/absorber/definition.ts';
 import { defaults } from '../core/param.ts';
-import type { Params } from '../core/param.ts';
+import type { ParamsOfDemo } from '../core/demo-model.ts';
 
 /** max |x1|, |x2| of the page's own solve, sampled finely. */
-function peaks(p: Params): [number, number] {
+function peaks(p: ParamsOfDemo<typeof absorber>): [number, number] {
   const traj = absorber.solve(p);
   let a = 0, b = 0;
   const n = 4000;
@@ -18,7 +18,7 @@ function peaks(p: Params): [number, number] {
 }
 
 const base = defaults(absorber.params);
-const cases: [string, Params][] = [
+const cases: [string, ParamsOfDemo<typeof absorber>][] = [
   ['tuned', { ...base, k2: 40, c2: 0, Omega: Math.sqrt(200) }],
   ['untuned (slow beat near resonance)', { ...base, k2: 1, c2: 0, Omega: Math.sqrt(200) }],
   ['below the first mode', { ...base, k2: 40, c2: 0, Omega: 5 }],

@@ -1,15 +1,20 @@
 import { describe, it, expect } from 'vitest';
 import { readFileSync } from 'node:fs';
-import path from 'node:path';
+import { sharedPath } from '../../tests/support/shared-dir.ts';
 import {
   absorberFrequencies, absorberFrf, absorberRGrid, absorberRhs, absorberSteady, denHartogCurves, denHartogOptimum, denHartogParams,
   fixedPoints, type AbsorberParams,
 } from './absorber.ts';
 
-const ref = JSON.parse(readFileSync(path.resolve(__dirname, '../../../shared/reference/J_tuned_absorber.json'), 'utf8'));
+const ref = JSON.parse(readFileSync(sharedPath('reference', 'J_tuned_absorber.json'), 'utf8'));
 const DH = ref.den_hartog_damped_absorber;
 const rel = (a: number, b: number): number => Math.abs(a - b) / Math.abs(b);
 const close = (a: number, b: number, tol: number): boolean => Math.abs(a - b) <= tol * Math.max(Math.abs(b), 1);
+/** A steady amplitude that must exist (off the undamped poles): null fails the test. */
+function sure(x: number | null): number {
+  if (x === null) throw new Error('no steady amplitude (null) where one exists');
+  return x;
+}
 
 function paramsOf(c: { parameters: Record<string, number> }): AbsorberParams {
   const p = c.parameters;
@@ -45,14 +50,14 @@ describe('absorber frequencies and undamped FRF (reference J)', () => {
       const f = absorberFrf(paramsOf(c));
       let worst = 0;
       r.forEach((_, i) => {
-        worst = Math.max(worst, Math.abs(f.X1[i] - fr.X1_over_F_over_k1_signed[i]) / Math.max(1, Math.abs(fr.X1_over_F_over_k1_signed[i])));
-        worst = Math.max(worst, Math.abs(f.X2[i] - fr.X2_over_F_over_k1_signed[i]) / Math.max(1, Math.abs(fr.X2_over_F_over_k1_signed[i])));
+        worst = Math.max(worst, Math.abs(sure(f.X1[i]) - fr.X1_over_F_over_k1_signed[i]) / Math.max(1, Math.abs(fr.X1_over_F_over_k1_signed[i])));
+        worst = Math.max(worst, Math.abs(sure(f.X2[i]) - fr.X2_over_F_over_k1_signed[i]) / Math.max(1, Math.abs(fr.X2_over_F_over_k1_signed[i])));
       });
       expect(worst).toBeLessThan(1e-9);
       const wp = Math.sqrt(c.parameters.k1 / c.parameters.m1);
       const s = absorberSteady(paramsOf(c), c.parameters.Omega_rad_s / wp);
-      expect(close(s.X1, c.derived.steady_X1_over_F_over_k1, 1e-9)).toBe(true);
-      expect(close(s.X2, c.derived.steady_X2_over_F_over_k1, 1e-9)).toBe(true);
+      expect(close(sure(s.X1), c.derived.steady_X1_over_F_over_k1, 1e-9)).toBe(true);
+      expect(close(sure(s.X2), c.derived.steady_X2_over_F_over_k1, 1e-9)).toBe(true);
     }
   });
 
@@ -60,8 +65,8 @@ describe('absorber frequencies and undamped FRF (reference J)', () => {
     const base = { m1: 1, k1: 200, mu: 0.2, k2: 0 };
     expect(absorberSteady({ ...base, c2: 0 }, 0)).toEqual({ X1: 1, X2: 0 });
     expect(absorberSteady({ ...base, c2: 2 }, 0)).toEqual({ X1: 1, X2: 1 });
-    // k2 = c2 = 0: the main mass alone, unbounded exactly at r = 1 (up to rounding of Ω² = k1/m1).
-    expect(Math.abs(absorberSteady({ ...base, c2: 0 }, 1).X1)).toBe(Infinity);
+    // k2 = c2 = 0: the main mass alone, with its pole exactly at r = 1 (up to rounding of Ω² = k1/m1): no steady state.
+    expect(absorberSteady({ ...base, c2: 0 }, 1)).toEqual({ X1: null, X2: null });
     expect(absorberSteady({ ...base, c2: 0 }, 0.5).X1).toBeCloseTo(1 / 0.75, 14);
     const near = absorberSteady({ ...base, c2: 2 }, 1e-7);
     expect(near.X1).toBeCloseTo(1, 9);
@@ -95,8 +100,8 @@ describe('Den Hartog optimum', () => {
       const { P, Q } = fixedPoints(m, f);
       for (const zeta of [0.01, 0.1, 0.5, 3]) {
         const p: AbsorberParams = { m1: 2, k1: 300, mu: m, k2: m * 300 * f * f, c2: 2 * zeta * m * 2 * Math.sqrt(150) };
-        expect(rel(absorberSteady(p, P.r).X1, P.height)).toBeLessThan(1e-9);
-        expect(rel(absorberSteady(p, Q.r).X1, Q.height)).toBeLessThan(1e-9);
+        expect(rel(sure(absorberSteady(p, P.r).X1), P.height)).toBeLessThan(1e-9);
+        expect(rel(sure(absorberSteady(p, Q.r).X1), Q.height)).toBeLessThan(1e-9);
       }
     }
   });
@@ -105,10 +110,10 @@ describe('Den Hartog optimum', () => {
     const p: AbsorberParams = { m1: 1, k1: 200, mu, ...denHartogParams(1, 200, mu) };
     const f = absorberFrf(p, DH.frf_g);
     DH.frf_g.forEach((_: number, i: number) => {
-      expect(rel(f.X1[i], DH.X1_over_xst[i])).toBeLessThan(1e-9);
-      expect(rel(f.X2[i], DH.X2_over_xst[i])).toBeLessThan(1e-9);
+      expect(rel(sure(f.X1[i]), DH.X1_over_xst[i])).toBeLessThan(1e-9);
+      expect(rel(sure(f.X2[i]), DH.X2_over_xst[i])).toBeLessThan(1e-9);
     });
-    const X1 = (r: number): number => absorberSteady(p, r).X1;
+    const X1 = (r: number): number => sure(absorberSteady(p, r).X1);
     const { P, Q } = fixedPoints(mu, opt.f);
     const mid = 0.5 * (P.r + Q.r);
     const peaks = [extremum(X1, 0.5, mid), extremum(X1, mid, 1.5)];
@@ -124,7 +129,7 @@ describe('Den Hartog optimum', () => {
     const mid = 0.5 * (P.r + Q.r);
     const worstPeak = (zeta: number): number => {
       const p: AbsorberParams = { m1: 1, k1: 200, mu, k2: mu * 200 * opt.f ** 2, c2: 2 * zeta * mu * Math.sqrt(200) };
-      const X1 = (r: number): number => absorberSteady(p, r).X1;
+      const X1 = (r: number): number => sure(absorberSteady(p, r).X1);
       return Math.max(X1(extremum(X1, 0.5, mid)), X1(extremum(X1, mid, 1.5)));
     };
     const zRef = DH['numerically_optimal_zeta_for_f_opt (minimizes larger peak)'];
@@ -140,13 +145,13 @@ describe('Den Hartog curves for the page', () => {
   it('are dimensionless: the optimum curve is the reference table, and all three cross at P and Q', () => {
     const { f, zeta } = denHartogOptimum(DH.mu);
     const c = denHartogCurves(DH.mu, f, zeta, DH.frf_g);
-    DH.frf_g.forEach((_: number, i: number) => expect(rel(c.damped[i], DH.X1_over_xst[i])).toBeLessThan(1e-9));
+    DH.frf_g.forEach((_: number, i: number) => expect(rel(sure(c.damped[i]), DH.X1_over_xst[i])).toBeLessThan(1e-9));
     const at = denHartogCurves(DH.mu, f, zeta, [c.P.r, c.Q.r]);
     for (const k of ['undamped', 'damped', 'locked'] as const) {
-      expect(rel(at[k][0], c.P.height)).toBeLessThan(1e-9);
-      expect(rel(at[k][1], c.Q.height)).toBeLessThan(1e-9);
+      expect(rel(sure(at[k][0]), c.P.height)).toBeLessThan(1e-9);
+      expect(rel(sure(at[k][1]), c.Q.height)).toBeLessThan(1e-9);
     }
-    expect(c.undamped.every((x) => x >= 0)).toBe(true);
+    expect(c.undamped.every((x) => sure(x) >= 0)).toBe(true);
   });
 });
 

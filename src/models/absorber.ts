@@ -56,16 +56,17 @@ export function absorberRhs(p: AbsorberParams, F0: number, Omega: number): Rhs {
 
 /**
  * Steady amplitudes X1, X2 over F0/k1 at r = Ω/ωp. With c2 = 0 they are signed (the phasor is real),
- * otherwise moduli. At an exact undamped resonance they are ±Infinity (reported as null by the CLI). At r = 0
- * with k2 = 0 the absorber floats free (a singular static problem); the limit r → 0⁺ is returned: it follows
- * the main mass through the damper (c2 > 0) or stays still (c2 = 0).
+ * otherwise moduli. At an exact undamped resonance there is no steady state: both are null (the spec's value
+ * that does not exist, as at two-dof's undamped poles). At r = 0 with k2 = 0 the absorber floats free (a
+ * singular static problem); the limit r → 0⁺ is returned: it follows the main mass through the damper (c2 > 0)
+ * or stays still (c2 = 0).
  */
-export function absorberSteady(p: AbsorberParams, r: number): { X1: number; X2: number } {
+export function absorberSteady(p: AbsorberParams, r: number): { X1: number | null; X2: number | null } {
   const wp = Math.sqrt(p.k1 / p.m1);
   const s = steadyState(absorberSystem(p), [p.k1, 0], r * wp);
   if (!s) {
     if (r === 0) return { X1: 1, X2: p.c2 > 0 ? 1 : 0 };
-    return { X1: Infinity, X2: Infinity };
+    return { X1: null, X2: null };
   }
   if (p.c2 === 0) return { X1: s.re[0], X2: s.re[1] };
   return { X1: Math.hypot(s.re[0], s.im[0]), X2: Math.hypot(s.re[1], s.im[1]) };
@@ -79,9 +80,9 @@ export function absorberRGrid(max = 2, step = 0.01): number[] {
   return out;
 }
 
-/** The FRF { r, X1, X2 } on a grid of r (default the spec's 0 … 2 step 0.01). */
-export function absorberFrf(p: AbsorberParams, r: readonly number[] = absorberRGrid()): { r: number[]; X1: number[]; X2: number[] } {
-  const X1: number[] = [], X2: number[] = [];
+/** The FRF { r, X1, X2 } on a grid of r (default the spec's 0 … 2 step 0.01); null at an undamped pole. */
+export function absorberFrf(p: AbsorberParams, r: readonly number[] = absorberRGrid()): { r: number[]; X1: (number | null)[]; X2: (number | null)[] } {
+  const X1: (number | null)[] = [], X2: (number | null)[] = [];
   for (const ri of r) {
     const s = absorberSteady(p, ri);
     X1.push(s.X1);
@@ -124,12 +125,12 @@ export function dimensionlessAbsorber(mu: number, f: number, zeta: number): Abso
 /**
  * Den Hartog's picture for the page: |X1|/xst over r for the undamped absorber (ζ = 0), the damped one (ζ) and
  * the locked pair (ζ → ∞, 1/|1 − (1 + μ) r²|), and the fixed points P, Q every damped curve passes through.
- * Unbounded values (the undamped curve at its resonances) are Infinity.
+ * The undamped curve is null at its poles (a grid point on a resonance), the locked one Infinity at its own.
  */
 export function denHartogCurves(mu: number, f: number, zeta: number, r: readonly number[] = absorberRGrid()): {
-  r: number[]; undamped: number[]; damped: number[]; locked: number[]; P: { r: number; height: number }; Q: { r: number; height: number };
+  r: number[]; undamped: (number | null)[]; damped: (number | null)[]; locked: number[]; P: { r: number; height: number }; Q: { r: number; height: number };
 } {
-  const und = absorberFrf(dimensionlessAbsorber(mu, f, 0), r).X1.map(Math.abs);
+  const und = absorberFrf(dimensionlessAbsorber(mu, f, 0), r).X1.map((v) => (v === null ? null : Math.abs(v)));
   const damped = zeta > 0 ? absorberFrf(dimensionlessAbsorber(mu, f, zeta), r).X1 : und;
   const locked = r.map((ri) => 1 / Math.abs(1 - (1 + mu) * ri * ri));
   return { r: [...r], undamped: und, damped, locked, ...fixedPoints(mu, f) };

@@ -1,10 +1,10 @@
 import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
 import fs from 'node:fs';
-import path from 'node:path';
 import { base } from '../demos/base/definition.ts';
 import { defaults } from '../core/param.ts';
 import { baseExact, phase, transmissibility, type BaseParams } from './base-excitation.ts';
+import { sharedPath } from '../../tests/support/shared-dir.ts';
 
 interface CCase {
   id: string;
@@ -18,7 +18,7 @@ interface CFile {
   cases: CCase[];
   tables: { id: string; parameters: { zeta: number }; table: { r: number; T: number; phase_lag_rad: number }[] }[];
 }
-const ref = JSON.parse(fs.readFileSync(path.resolve(__dirname, '../../../shared/reference/C_base_excitation.json'), 'utf8')) as CFile;
+const ref = JSON.parse(fs.readFileSync(sharedPath('reference', 'C_base_excitation.json'), 'utf8')) as CFile;
 
 function specError(ours: number[], refv: number[]): number {
   let worst = 0, peak = 0;

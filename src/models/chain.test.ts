@@ -1,10 +1,10 @@
 import { describe, it, expect } from 'vitest';
 import { readFileSync } from 'node:fs';
 import path from 'node:path';
-import { fileURLToPath } from 'node:url';
 import { chainDampingRate, chainEnergy, chainMatrices, chainModal, chainRhs } from './chain.ts';
+import { sharedPath } from '../../tests/support/shared-dir.ts';
 
-const REF = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../../../shared/reference');
+const REF = sharedPath('reference');
 interface Mode { omega_rad_s: number; f_Hz: number; shape_largest_entry_1: number[]; shape_mass_normalized: number[] }
 interface ChainCase { id: string; parameters: Record<string, number | number[]>; derived: { undamped_modes: Mode[] } }
 const load = (f: string): ChainCase[] => (JSON.parse(readFileSync(path.join(REF, f), 'utf8')) as { cases: ChainCase[] }).cases;

@@ -82,3 +82,25 @@ export function chainEnergy(p: ChainParams, y: ArrayLike<number>): { kinetic: nu
   }
   return { kinetic, potential, total: kinetic + potential };
 }
+
+/**
+ * Typical magnitudes of the state y = [x, v] for the integrator's absolute tolerance, one per component, from
+ * the energy E of the start (undamped motion keeps it, damping only lowers it): |vi| ≤ √(2E/mi) and each
+ * stretch |xj − xj−1| ≤ √(2E/kj), so |xi| ≤ Σj≤i √(2E/kj). One velocity scale for all masses would let a heavy,
+ * slow mass beside a light, fast one (masses decades apart) be resolved only to atol/|vi|, and its energy with it;
+ * scaled this way every component's tolerance stands for the same share of E. At rest (E = 0) nothing moves: 1.
+ */
+export function chainStateScale(p: ChainParams, y0: ArrayLike<number>): number[] {
+  const n = p.m.length;
+  const e = chainEnergy(p, y0).total;
+  if (!(e > 0 && Number.isFinite(e))) return new Array<number>(2 * n).fill(1);
+  const root = Math.sqrt(2 * e);
+  const out = new Array<number>(2 * n);
+  let reach = 0;
+  for (let i = 0; i < n; i++) {
+    reach += root / Math.sqrt(p.k[i]);
+    out[i] = reach;
+    out[n + i] = root / Math.sqrt(p.m[i]);
+  }
+  return out;
+}

@@ -1,11 +1,11 @@
 import { describe, it, expect } from 'vitest';
 import { readFileSync } from 'node:fs';
 import path from 'node:path';
-import { fileURLToPath } from 'node:url';
 import { beatFrequency, coupledEnergies, coupledRhs, linearFrequencies, type CoupledPendulumParams } from './coupled-pendulums.ts';
 import { generalizedEigen } from '../solvers/generalized-eigen.ts';
+import { sharedPath } from '../../tests/support/shared-dir.ts';
 
-const REF = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../../../shared/reference');
+const REF = sharedPath('reference');
 interface HCase { id: string; parameters: Record<string, number>; derived: Record<string, unknown> & { undamped_modes: { omega_rad_s: number; shape_largest_entry_1: number[] }[] } }
 const H = (JSON.parse(readFileSync(path.join(REF, 'H_coupled_pendulums.json'), 'utf8')) as { cases: HCase[] }).cases;
 

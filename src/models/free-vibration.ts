@@ -5,6 +5,9 @@
  * The closed form (all regimes) is here for tests and for the exact readouts; the page plots the integrator.
  */
 import type { Rhs } from '../solvers/ode-types.ts';
+import { dampingCoefficient, naturalFrequency } from './oscillator.ts';
+
+export { naturalFrequency, dampingCoefficient } from './oscillator.ts';
 
 export interface FreeParams {
   m: number;
@@ -15,14 +18,6 @@ export interface FreeParams {
 }
 
 export type Regime = 'undamped' | 'underdamped' | 'critically damped' | 'overdamped';
-
-export function naturalFrequency(k: number, m: number): number {
-  return Math.sqrt(k / m);
-}
-
-export function dampingCoefficient(zeta: number, k: number, m: number): number {
-  return 2 * zeta * Math.sqrt(k * m);
-}
 
 export function regimeOf(zeta: number): Regime {
   if (zeta === 0) return 'undamped';

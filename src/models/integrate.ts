@@ -4,8 +4,10 @@
  * notice when the deterministic step cap stops a solve early.
  */
 import { dopri5, DEFAULT_ATOL, DEFAULT_RTOL } from '../solvers/dopri5.ts';
-import type { Rhs } from '../solvers/ode-types.ts';
-import { fromOde, type ChannelMap, type Trajectory } from '../core/trajectory.ts';
+import type { OdeSolution, Rhs } from '../solvers/ode-types.ts';
+import { segmentOf } from '../solvers/segment-of.ts';
+import type { Trajectory } from '../core/trajectory.ts';
+import { fromOde, type ChannelMap } from './ode-trajectory.ts';
 
 export interface TimeSystem {
   rhs: Rhs;
@@ -13,8 +15,15 @@ export interface TimeSystem {
   tEnd: number;
   /** Typical magnitude of each state component; atol_i = 1e-12 · scale_i. */
   scale: ArrayLike<number>;
-  /** Sorted times in (0, tEnd) where the forcing has a corner or a jump. */
+  /** Sorted times in (0, tEnd) where the forcing has a corner or a jump (in s = t − startsAt if that is set). */
   breakpoints?: readonly number[];
+  /**
+   * The system rests at y0 (its forcing not begun) until this time; the integrator runs in the time since then,
+   * s = t − startsAt (rhs and breakpoints in s; the channel map gets the absolute t). Doubles near 0.5 s are
+   * 1.1e-16 s apart, so a forcing event far shorter than its start time (a 1e-13 s bump at 0.5 s) is resolved
+   * only this way — and the step control, asked for rtol of a motion that small, would otherwise underflow.
+   */
+  startsAt?: number;
   /** The shortest natural period (s), to say in the notice how many oscillations a truncated solve needed. */
   shortestPeriod?: number;
   maxSteps?: number;
@@ -38,18 +47,37 @@ export function integrate(sys: TimeSystem, channels: readonly string[], map: Cha
     atol[i] = DEFAULT_ATOL * (Number.isFinite(s) && s > 0 ? s : 1);
   }
   const bps = sys.breakpoints ?? [];
-  const sol = dopri5(sys.rhs, 0, sys.y0, sys.tEnd, {
-    rtol: DEFAULT_RTOL,
-    atol,
-    breakpoints: bps,
-    maxSteps: sys.maxSteps ?? stepCap(n),
-  });
-  const segmentOf = (t: number): number => {
-    let s = 0;
-    while (s < bps.length && t >= bps[s]) s++;
-    return s;
+  const start = Math.max(0, sys.startsAt ?? 0);
+  const cap = sys.maxSteps ?? stepCap(n);
+  const sol = start >= sys.tEnd
+    ? atRest(sys.y0, sys.tEnd)
+    : restingUntil(start, sys.y0, sys.tEnd, dopri5(sys.rhs, 0, sys.y0, sys.tEnd - start, { rtol: DEFAULT_RTOL, atol, breakpoints: bps, maxSteps: cap }));
+  const notice = sol.truncated ? truncationNotice(sol.truncated, sol.tReached, sys, cap) : false;
+  return fromOde(sol, channels, map, (t) => segmentOf(bps, t - start), notice);
+}
+
+/** A solution in s = t − start seen in t: y0 until start (at rest), then the solution. */
+function restingUntil(start: number, y0: ArrayLike<number>, tEnd: number, sol: OdeSolution): OdeSolution {
+  if (start === 0) return sol;
+  const rest = atRest(y0, tEnd);
+  return {
+    dimension: sol.dimension, t0: 0, tEnd, stats: sol.stats, truncated: sol.truncated,
+    // start + (tEnd − start) need not round back to tEnd: a complete solve reaches tEnd itself.
+    tReached: sol.truncated ? start + sol.tReached : tEnd,
+    at: (t, out) => (t <= start ? rest.at(t, out) : sol.at(t - start, out)),
   };
-  return fromOde(sol, channels, map, segmentOf, sol.truncated ? truncationNotice(sol.truncated, sol.tReached, sys, sys.maxSteps ?? stepCap(n)) : false);
+}
+
+/** The state y0 for all t in [0, tEnd]: a system whose forcing begins only after tEnd. */
+function atRest(y0: ArrayLike<number>, tEnd: number): OdeSolution {
+  const n = y0.length;
+  return {
+    dimension: n, t0: 0, tEnd, tReached: tEnd, truncated: false, stats: { steps: 0, rejected: 0, evaluations: 0 },
+    at(_t, out = new Float64Array(n)) {
+      for (let i = 0; i < n; i++) out[i] = y0[i];
+      return out;
+    },
+  };
 }
 
 export function truncationNotice(reason: string, tReached: number, sys: Pick<TimeSystem, 'tEnd' | 'shortestPeriod'>, cap: number): string {

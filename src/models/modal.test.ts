@@ -1,12 +1,12 @@
 import { describe, it, expect } from 'vitest';
 import { readFileSync } from 'node:fs';
-import path from 'node:path';
-import { fileURLToPath } from 'node:url';
 import { modalCoordinates, modeInitialState } from './modal.ts';
 import { chainMatrices, chainModal } from './chain.ts';
 import { generalizedEigen } from '../solvers/generalized-eigen.ts';
+import path from 'node:path';
+import { sharedPath } from '../../tests/support/shared-dir.ts';
 
-const REF = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../../../shared/reference');
+const REF = sharedPath('reference');
 
 describe('modal coordinates', () => {
   it('x = Σ q φ is reconstructed exactly, also with a non-diagonal M', () => {

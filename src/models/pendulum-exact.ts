@@ -7,7 +7,7 @@
  *   separatrix (k = 1): θ/2 = gd(s w0 t + u0) (Gudermannian),  θ̇ = 2 s w0 sech(…),  u0 = gd⁻¹(θ0/2).
  * θ is unwrapped: a rotating pendulum's angle keeps growing.
  */
-import { ellipticF, jacobi } from './elliptic.ts';
+import { ellipticF, jacobi } from '../solvers/elliptic.ts';
 import { pendulumRegime, type PendulumParams } from './pendulum.ts';
 
 export function pendulumExact(p: PendulumParams): (t: number) => [number, number] {

@@ -1,12 +1,13 @@
 import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
 import fs from 'node:fs';
-import path from 'node:path';
 import { pendulum } from '../demos/pendulum/definition.ts';
-import { defaults, type Params } from '../core/param.ts';
+import { defaults } from '../core/param.ts';
+import type { ParamsOfDemo } from '../core/demo-model.ts';
 import type { Trajectory } from '../core/trajectory.ts';
 import { pendulumEnergy, pendulumRegime, periodRatio, separatrixOmega, smallAnglePeriod } from './pendulum.ts';
 import { pendulumExact } from './pendulum-exact.ts';
+import { sharedPath } from '../../tests/support/shared-dir.ts';
 
 interface DCase {
   id: string;
@@ -16,9 +17,9 @@ interface DCase {
   t: number[];
   values: { theta: number[]; omega: number[] };
 }
-const ref = JSON.parse(fs.readFileSync(path.resolve(__dirname, '../../../shared/reference/D_pendulum.json'), 'utf8')) as { cases: DCase[] };
+const ref = JSON.parse(fs.readFileSync(sharedPath('reference', 'D_pendulum.json'), 'utf8')) as { cases: DCase[] };
 
-function paramsOf(c: DCase): Params {
+function paramsOf(c: DCase): ParamsOfDemo<typeof pendulum> {
   return { ...defaults(pendulum.params), L: c.parameters.L, g: c.parameters.g, theta0: c.initial_conditions.theta0, omega0: c.initial_conditions.omega0 };
 }
 

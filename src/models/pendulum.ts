@@ -9,7 +9,7 @@
  * Small-angle solution from the same start: θL = θ0 cos w0 t + (ω0/w0) sin w0 t.
  */
 import type { Rhs } from '../solvers/ode-types.ts';
-import { ellipticK } from './elliptic.ts';
+import { ellipticK } from '../solvers/elliptic.ts';
 
 export interface PendulumParams {
   L: number;

@@ -57,11 +57,6 @@ export function segmentLoad(s: LoadSegment, t: number): number {
   return s.kind === 'linear' ? s.a + s.b * (t - s.start) : Math.sin(s.omega * t);
 }
 
-/** df/dt on a given piece. */
-export function segmentLoadRate(s: LoadSegment, t: number): number {
-  return s.kind === 'linear' ? s.b : s.omega * Math.cos(s.omega * t);
-}
-
 /** The index of the piece that holds t (right-continuous: a corner belongs to the later piece). */
 export function segmentIndex(segs: readonly LoadSegment[], t: number): number {
   let i = 0;

@@ -1,10 +1,10 @@
 import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
 import fs from 'node:fs';
-import path from 'node:path';
 import { PULSE_SHAPES, isPulse, loadBreakpoints, type PulseShape } from './pulse-load.ts';
 import { pulsePeak, shockSpectrum } from './pulse-peak.ts';
 import { pulseResponse } from './pulse-response.ts';
+import { sharedPath } from '../../tests/support/shared-dir.ts';
 
 interface BCase {
   id: string;
@@ -12,7 +12,7 @@ interface BCase {
   parameters: { m: number; k: number; zeta: number; td: number | null };
   derived: { max_abs_x_norm_on_0_10: number };
 }
-const ref = JSON.parse(fs.readFileSync(path.resolve(__dirname, '../../../shared/reference/B_sdof_forced.json'), 'utf8')) as { cases: BCase[] };
+const ref = JSON.parse(fs.readFileSync(sharedPath('reference', 'B_sdof_forced.json'), 'utf8')) as { cases: BCase[] };
 const SHAPE: Record<string, PulseShape> = { step: 'step', rect: 'rectangular', ramp: 'ramp', tri_decay: 'decaying-ramp', tri_sym: 'triangular' };
 const TWO_PI = 2 * Math.PI;
 

@@ -1,10 +1,10 @@
 import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
 import fs from 'node:fs';
-import path from 'node:path';
 import { pulse } from '../demos/pulse/definition.ts';
 import { PULSE_SHAPES, loadAt, loadBreakpoints, type PulseShape } from './pulse-load.ts';
 import { pulseResponse } from './pulse-response.ts';
+import { sharedPath } from '../../tests/support/shared-dir.ts';
 
 interface BCase {
   id: string;
@@ -13,7 +13,7 @@ interface BCase {
   t: number[];
   values: { x_norm: number[]; F: number[] };
 }
-const ref = JSON.parse(fs.readFileSync(path.resolve(__dirname, '../../../shared/reference/B_sdof_forced.json'), 'utf8')) as { cases: BCase[] };
+const ref = JSON.parse(fs.readFileSync(sharedPath('reference', 'B_sdof_forced.json'), 'utf8')) as { cases: BCase[] };
 const SHAPE: Record<string, PulseShape> = { step: 'step', rect: 'rectangular', ramp: 'ramp', tri_decay: 'decaying-ramp', tri_sym: 'triangular' };
 
 function specError(ours: number[], refv: number[]): number {

@@ -1,16 +1,21 @@
 import { describe, it, expect } from 'vitest';
 import { readFileSync } from 'node:fs';
-import path from 'node:path';
 import { fromFunction } from '../core/trajectory.ts';
+import { sharedPath } from '../../tests/support/shared-dir.ts';
 import {
   bodyAcceleration, firstExceedance, firstLiftoff, frfOmegaGrid, quarterCarFrequencies, quarterCarFrf, quarterCarRhs,
   rmsOf, rmsOfSeries, roadTransfer, staticTireDeflection, type QuarterCarParams,
 } from './quarter-car.ts';
 
-const ref = JSON.parse(readFileSync(path.resolve(__dirname, '../../../shared/reference/I_quarter_car.json'), 'utf8'));
+const ref = JSON.parse(readFileSync(sharedPath('reference', 'I_quarter_car.json'), 'utf8'));
 const P = ref.cases[0].parameters;
 const car: QuarterCarParams = { mBody: P.m1, mWheel: P.m2, kSusp: P.k1, kTire: P.k2, cSusp: P.b };
 const rel = (a: number, b: number): number => Math.abs(a - b) / Math.abs(b);
+/** A steady response that must exist (off the undamped poles): null fails the test. */
+function sure(x: number | null): number {
+  if (x === null) throw new Error('no steady response (null) where one exists');
+  return x;
+}
 
 /** Golden-section search for a maximum of f on [a, b]. */
 function argmax(f: (x: number) => number, a: number, b: number): number {
@@ -40,15 +45,16 @@ describe('quarter-car frequencies and frequency response (reference I)', () => {
     const frf = quarterCarFrf(car, fr.Omega_rad_s);
     let worst = 0;
     fr.Omega_rad_s.forEach((_: number, i: number) => {
-      worst = Math.max(worst, rel(frf.Y[i], fr.Y_over_U[i]), rel(frf.X[i], fr.X_over_U[i]));
-      worst = Math.max(worst, rel(fr.Omega_rad_s[i] ** 2 * frf.Y[i], fr['body_accel_over_U_(Omega^2 |Y/U|)'][i]));
+      const [Y, X] = [sure(frf.Y[i]), sure(frf.X[i])];
+      worst = Math.max(worst, rel(Y, fr.Y_over_U[i]), rel(X, fr.X_over_U[i]));
+      worst = Math.max(worst, rel(fr.Omega_rad_s[i] ** 2 * Y, fr['body_accel_over_U_(Omega^2 |Y/U|)'][i]));
     });
     expect(worst).toBeLessThan(1e-9);
   });
 
   it('the response peaks are where the reference found them', () => {
-    const Y = (w: number): number => quarterCarFrf(car, [w]).Y[0];
-    const X = (w: number): number => quarterCarFrf(car, [w]).X[0];
+    const Y = (w: number): number => sure(quarterCarFrf(car, [w]).Y[0]);
+    const X = (w: number): number => sure(quarterCarFrf(car, [w]).X[0]);
     const pY = ref.frequency_response.local_maxima.Y_over_U[0];
     const wY = argmax(Y, 3, 9);
     expect(rel(wY, pY.Omega_rad_s)).toBeLessThan(1e-6);
@@ -72,14 +78,21 @@ describe('quarter-car frequencies and frequency response (reference I)', () => {
     }
   });
 
-  it('without damping the FRF is the undamped closed form (Cramer) and infinite only at a resonance', () => {
+  it('without damping the FRF is the undamped closed form (Cramer), and null exactly at a resonance', () => {
     const p = { ...car, cSusp: 0 };
     for (const W of [1, 7.3, 40, 150]) {
       const D = (p.kSusp - p.mBody * W * W) * (p.kSusp + p.kTire - p.mWheel * W * W) - p.kSusp ** 2;
       const f = quarterCarFrf(p, [W]);
-      expect(rel(f.Y[0], Math.abs((p.kSusp * p.kTire) / D))).toBeLessThan(1e-12);
-      expect(rel(f.X[0], Math.abs(((p.kSusp - p.mBody * W * W) * p.kTire) / D))).toBeLessThan(1e-12);
+      expect(rel(sure(f.Y[0]), Math.abs((p.kSusp * p.kTire) / D))).toBeLessThan(1e-12);
+      expect(rel(sure(f.X[0]), Math.abs(((p.kSusp - p.mBody * W * W) * p.kTire) / D))).toBeLessThan(1e-12);
     }
+    // A pole on the spec's grid (issue 15 regression case): mBody = mWheel = kSusp = 1 and kTire chosen so that
+    // det(K − Ω²M) = (1 − Ω²)(1 + kTire − Ω²) − 1 = 0 at Ω = grid[40]: no steady state there, null, not Infinity.
+    const grid = frfOmegaGrid(), W2 = grid[40] ** 2;
+    const f = quarterCarFrf({ mBody: 1, mWheel: 1, kSusp: 1, kTire: 1 / (1 - W2) - 1 + W2, cSusp: 0 }, grid);
+    expect([f.Y[40], f.X[40]]).toEqual([null, null]);
+    expect([...f.Y, ...f.X].every((v) => v === null || Number.isFinite(v))).toBe(true);
+    expect(f.Y.filter((v) => v === null).length).toBe(1);
   });
 });
 

@@ -11,6 +11,7 @@
  */
 import type { Rhs } from '../solvers/ode-types.ts';
 import type { Trajectory } from '../core/trajectory.ts';
+import type { Road } from './road-profile.ts';
 import { naturalFrequencies2, steadyState, type LinearSystem } from './frequency-response.ts';
 
 export interface QuarterCarParams {
@@ -69,15 +70,30 @@ export function roadTransfer(p: QuarterCarParams, Omega: number): { Y: [number, 
   return s && { Y: [s.re[0], s.im[0]], X: [s.re[1], s.im[1]] };
 }
 
-/** |Y/U| and |X/U| on the given frequencies (Infinity at an exact undamped resonance). */
-export function quarterCarFrf(p: QuarterCarParams, Omega: readonly number[]): { Omega: number[]; Y: number[]; X: number[] } {
-  const Y: number[] = [], X: number[] = [];
+/**
+ * |Y/U| and |X/U| on the given frequencies; null at an exact undamped resonance, where no steady state exists
+ * (the spec's value that does not exist).
+ */
+export function quarterCarFrf(p: QuarterCarParams, Omega: readonly number[]): { Omega: number[]; Y: (number | null)[]; X: (number | null)[] } {
+  const Y: (number | null)[] = [], X: (number | null)[] = [];
   for (const w of Omega) {
     const r = roadTransfer(p, w);
-    Y.push(r ? Math.hypot(r.Y[0], r.Y[1]) : Infinity);
-    X.push(r ? Math.hypot(r.X[0], r.X[1]) : Infinity);
+    Y.push(r ? Math.hypot(r.Y[0], r.Y[1]) : null);
+    X.push(r ? Math.hypot(r.X[0], r.X[1]) : null);
   }
   return { Omega: [...Omega], Y, X };
+}
+
+/**
+ * The size of the motion (m), which scales the integrator's absolute tolerance: the road's amplitude, except
+ * that a bump much shorter than the wheel-hop period only kicks the wheel, by the tire's impulse kTire·Z·τ/2
+ * over τ = bumpLength/speed; the motion that leaves is ≈ ωhop·τ·Z (ωhop² ≥ kTire/mWheel), far below Z. As for
+ * the pulse, a tolerance of 1e-12·Z would then swamp it. The bump's rate is 2π/τ.
+ */
+export function motionSize(road: Road, wHop: number): number {
+  const A = road.amplitude > 0 ? road.amplitude : 1;
+  if (road.kind !== 'bump') return A;
+  return A * Math.min(1, (2 * Math.PI * wHop) / road.rate);
 }
 
 /** δst = (mBody + mWheel) g / kTire (m): how far the tire is compressed at rest. */

@@ -42,6 +42,12 @@ export interface Road {
   amplitude: number;
   /** The fastest angular rate (rad/s) in u(t): Ω, 2π/d of a bump or kerb, 2π n_max v of a random road. */
   rate: number;
+  /**
+   * For the bump and the kerb: the road is level (u = 0) until `start`, and its height in the time s = t − start
+   * since then, with its breakpoints in s. Doubles near 0.5 s are 1.1e-16 s apart, so a bump of 1e-13 s evaluated
+   * by t has a phase error of 1e-3; evaluated by s it is exact.
+   */
+  since?: { start: number; height(s: number): number; breakpoints: readonly number[] };
 }
 
 export interface RoadParams {
@@ -71,23 +77,28 @@ export function sineRoad(Z: number, Omega: number): Road {
 export function bumpRoad(Z: number, length: number, speed: number, t0 = OBSTACLE_TIME): Road {
   const d = length / speed;
   const t1 = t0 + d;
-  const height = (t: number): number => {
-    if (t <= t0 || t >= t1) return 0;
-    return 0.5 * Z * (1 - Math.cos((2 * Math.PI * (t - t0)) / d));
+  const local = (s: number): number => (s <= 0 || s >= d ? 0 : 0.5 * Z * (1 - Math.cos((2 * Math.PI * s) / d)));
+  const height = (t: number): number => (t <= t0 || t >= t1 ? 0 : local(t - t0));
+  return {
+    kind: 'bump', height, breakpoints: [t0, t1], amplitude: Math.abs(Z), rate: (2 * Math.PI) / d,
+    since: { start: t0, height: local, breakpoints: [d] },
   };
-  return { kind: 'bump', height, breakpoints: [t0, t1], amplitude: Math.abs(Z), rate: (2 * Math.PI) / d };
 }
 
 export function stepRoad(Z: number, speed: number, t0 = OBSTACLE_TIME, width = STEP_WIDTH): Road {
   const d = width / speed;
   const t1 = t0 + d;
-  const height = (t: number): number => {
-    if (t <= t0) return 0;
-    if (t >= t1) return Z;
-    const x = (t - t0) / d;
+  const local = (s: number): number => {
+    if (s <= 0) return 0;
+    if (s >= d) return Z;
+    const x = s / d;
     return Z * x * x * x * (10 + x * (-15 + 6 * x));
   };
-  return { kind: 'step', height, breakpoints: [t0, t1], amplitude: Math.abs(Z), rate: (2 * Math.PI) / d };
+  const height = (t: number): number => (t <= t0 ? 0 : t >= t1 ? Z : local(t - t0));
+  return {
+    kind: 'step', height, breakpoints: [t0, t1], amplitude: Math.abs(Z), rate: (2 * Math.PI) / d,
+    since: { start: t0, height: local, breakpoints: [d] },
+  };
 }
 
 /** A spatial road profile h(s) = Σ A_i cos(2π n_i s + φ_i). */

@@ -5,7 +5,7 @@
 import { createPlotFrame, extent } from './plot-frame.ts';
 import { linePath } from './line-path.ts';
 import { FAINT, seriesStyle, type SeriesStyle } from './series-style.ts';
-import { svgEl } from '../scene/svg.ts';
+import { svgEl } from '../dom/svg.ts';
 import type { Curve, CurvePlotSpec } from './plot-types.ts';
 import type { PlotData, PlotView } from './plot-view.ts';
 import { unitView, SI_UNITS } from '../core/display-units.ts';

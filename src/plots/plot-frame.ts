@@ -5,7 +5,7 @@
 import { scaleLinear, scaleLog, type ScaleLinear, type ScaleLogarithmic } from 'd3-scale';
 import { axisBottom, axisLeft } from 'd3-axis';
 import { select } from 'd3-selection';
-import { svgEl, setAttrs } from '../scene/svg.ts';
+import { svgEl, setAttrs } from '../dom/svg.ts';
 import type { SeriesStyle } from './series-style.ts';
 
 export type Scale = ScaleLinear<number, number> | ScaleLogarithmic<number, number>;

@@ -1,6 +1,6 @@
 /** Declarative plot specs a demo lists; the shell builds them and feeds them data. */
 import type { Params } from '../core/param.ts';
-import type { Derived } from '../core/demo-model.ts';
+import type { Derived, DerivedValues } from '../core/demo-model.ts';
 import type { AxisSpec } from './plot-frame.ts';
 import type { SeriesStyle } from './series-style.ts';
 
@@ -9,17 +9,17 @@ export interface TimeSeriesSpec {
   label: string;
 }
 
-export interface TimePlotSpec {
+export interface TimePlotSpec<P extends Params = Params> {
   kind: 'time';
   id: string;
   title: string;
   y: AxisSpec;
   series: readonly TimeSeriesSpec[];
   /** Horizontal reference lines, e.g. the static response u = 1. */
-  refLines?: (p: Params) => { y: number; label: string }[];
+  refLines?: (p: P) => { y: number; label: string }[];
 }
 
-export interface PhasePlotSpec {
+export interface PhasePlotSpec<P extends Params = Params> {
   kind: 'phase';
   id: string;
   title: string;
@@ -29,9 +29,9 @@ export interface PhasePlotSpec {
    * Extra fixed curves (e.g. the separatrix), drawn faint. `view` is the plotted box (SI units), so a curve
    * can be drawn over the whole visible range.
    */
-  extra?: (p: Params, view: { x: [number, number]; y: [number, number] }) => Curve[];
+  extra?: (p: P, view: { x: [number, number]; y: [number, number] }) => Curve[];
   /** A box (SI units) the axes always include besides the trajectory, e.g. to keep the separatrix in view. */
-  minDomain?: (p: Params) => { x?: [number, number]; y?: [number, number] };
+  minDomain?: (p: P) => { x?: [number, number]; y?: [number, number] };
 }
 
 export interface Curve {
@@ -48,18 +48,18 @@ export interface Marker {
   label?: string;
 }
 
-export interface CurvePlotSpec {
+export interface CurvePlotSpec<P extends Params = Params, D extends DerivedValues = DerivedValues> {
   kind: 'curve';
   id: string;
   title: string;
   x: AxisSpec;
   y: AxisSpec;
-  curves: (p: Params, d: Derived) => Curve[];
-  markers?: (p: Params, d: Derived) => Marker[];
+  curves: (p: P, d: Derived<D>) => Curve[];
+  markers?: (p: P, d: Derived<D>) => Marker[];
   /** Vertical guide lines (e.g. natural frequencies). */
-  guides?: (p: Params, d: Derived) => { x: number; label: string }[];
-  xDomain?: (p: Params) => [number, number];
-  yDomain?: (p: Params) => [number, number];
+  guides?: (p: P, d: Derived<D>) => { x: number; label: string }[];
+  xDomain?: (p: P) => [number, number];
+  yDomain?: (p: P) => [number, number];
 }
 
-export type PlotSpec = TimePlotSpec | PhasePlotSpec | CurvePlotSpec;
+export type PlotSpec<P extends Params = Params, D extends DerivedValues = DerivedValues> = TimePlotSpec<P> | PhasePlotSpec<P> | CurvePlotSpec<P, D>;

@@ -2,7 +2,7 @@
 import { createPlotFrame, extent } from './plot-frame.ts';
 import { linePath } from './line-path.ts';
 import { seriesStyle } from './series-style.ts';
-import { svgEl, setAttrs } from '../scene/svg.ts';
+import { svgEl, setAttrs } from '../dom/svg.ts';
 import type { TimePlotSpec } from './plot-types.ts';
 import type { PlotData, PlotView } from './plot-view.ts';
 import { unitView, SI_UNITS } from '../core/display-units.ts';

@@ -3,7 +3,7 @@
  * piston on a fixed-length rod from the second. The piston head slides inside the cylinder as the distance
  * changes (clamped to the cylinder when the drawing exaggerates the motion).
  */
-import { fmt } from './svg.ts';
+import { fmt } from '../dom/svg.ts';
 
 export function dashpotPath(x1: number, y1: number, x2: number, y2: number, rest: number, width = 9): { cylinder: string; piston: string } {
   const dx = x2 - x1, dy = y2 - y1;

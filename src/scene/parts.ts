@@ -2,7 +2,7 @@
  * Scene parts: each creates its SVG elements once and returns a setter, so the scene's update is a pure
  * function of (params, frame) that only moves geometry.
  */
-import { setAttrs, svgEl } from './svg.ts';
+import { setAttrs, svgEl } from '../dom/svg.ts';
 import { springPath } from './spring.ts';
 import { dashpotPath } from './dashpot.ts';
 import type { Stage } from './stage.ts';

@@ -4,7 +4,7 @@
  * (px + L sin θ, py + L cos θ) in SVG coordinates (y down). A ghost pendulum (dashed, faint) marks a
  * reference position, e.g. the rest position or another model's solution.
  */
-import { setAttrs, svgEl } from './svg.ts';
+import { setAttrs, svgEl } from '../dom/svg.ts';
 import type { Stage } from './stage.ts';
 
 export interface PendulumStyle {

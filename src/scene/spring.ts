@@ -1,5 +1,5 @@
 /** A zigzag coil spring between two points; its coils stretch and compress with the distance. */
-import { fmt } from './svg.ts';
+import { fmt } from '../dom/svg.ts';
 
 /**
  * Path of a spring from (x1, y1) to (x2, y2): straight leads of `lead` px at both ends, then `coils` zigzags of

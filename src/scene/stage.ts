@@ -1,6 +1,6 @@
 /** The scene's SVG: a fixed-size viewBox that scales to its box, with shared defs (the hatch pattern). */
-import { svgEl } from './svg.ts';
-import { uid } from '../ui/dom.ts';
+import { svgEl } from '../dom/svg.ts';
+import { uid } from '../dom/html.ts';
 
 export interface Stage {
   svg: SVGSVGElement;

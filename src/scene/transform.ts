@@ -1,23 +1,4 @@
-/**
- * The one model-to-view transform of a scene: model metres (y up) to SVG pixels (y down).
- * Scenes of small motions use an exaggeration factor for displacements and say so with a scale bar.
- */
-export interface ViewTransform {
-  /** px per model metre for lengths (geometry). */
-  readonly scale: number;
-  x(m: number): number;
-  y(m: number): number;
-  len(m: number): number;
-}
-
-export function viewTransform(originX: number, originY: number, scale: number): ViewTransform {
-  return {
-    scale,
-    x: (m) => originX + m * scale,
-    y: (m) => originY - m * scale,
-    len: (m) => m * scale,
-  };
-}
+/** Model-to-view helpers shared by the scenes. */
 
 /**
  * A display gain for displacements: the largest expected |x| is drawn as `targetPx` pixels, but never more

@@ -1,5 +1,5 @@
 /** Builds a demo's custom panels, each in a titled section after the plots or after the results. */
-import { h } from '../ui/dom.ts';
+import { h } from '../dom/html.ts';
 import type { PanelApi, PanelInstance, PanelSpec } from './panel.ts';
 
 export function buildPanels(specs: readonly PanelSpec[], plots: HTMLElement, readouts: HTMLElement, api: PanelApi): PanelInstance[] {

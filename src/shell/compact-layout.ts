@@ -3,8 +3,8 @@
  * Results — each filling the frame, so nothing is clipped and the frame itself never scrolls. A region that is
  * taller than the frame (a long parameter list) scrolls inside its own tab panel.
  */
-import { msg } from '../i18n/messages.ts';
-import { h } from '../ui/dom.ts';
+import { msg } from '../core/i18n/messages.ts';
+import { h } from '../dom/html.ts';
 
 const TABS = [
   ['animation', msg.tabs.animation],

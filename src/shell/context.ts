@@ -1,5 +1,5 @@
 /** What the toolbar, the embed API and the dialogs may read from a mounted demo. */
-import type { DemoModel, Derived } from '../core/demo-model.ts';
+import type { AnyDemo as DemoModel, Derived } from '../core/demo-model.ts';
 import type { Params } from '../core/param.ts';
 import type { PageState } from '../core/query.ts';
 import type { Frame, Trajectory } from '../core/trajectory.ts';
@@ -10,6 +10,10 @@ export interface ShellContext {
   model: DemoModel;
   page(): PageState;
   params(): Params;
+  /** The parameters as stored, without running a pending change first. */
+  storedParams(): Params;
+  /** The locked keys (`lock=`). */
+  lock(): readonly string[];
   t(): number;
   frame(): Frame;
   derived(): Derived;

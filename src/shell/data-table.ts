@@ -1,6 +1,6 @@
 /** A data-table view of a plot (for screen readers and for reading values): built when opened, ≤ 60 rows. */
-import { msg } from '../i18n/messages.ts';
-import { h } from '../ui/dom.ts';
+import { msg } from '../core/i18n/messages.ts';
+import { h } from '../dom/html.ts';
 import { formatValue } from '../core/format.ts';
 import type { PlotView } from '../plots/plot-view.ts';
 

@@ -1,6 +1,6 @@
 /** The "Display" dialog: theme and display units. Neither changes a parameter key or value. */
-import { msg } from '../i18n/messages.ts';
-import { h, uid } from '../ui/dom.ts';
+import { msg } from '../core/i18n/messages.ts';
+import { h, uid } from '../dom/html.ts';
 import { dialog } from '../ui/dialog.ts';
 import { THEMES, THEME_LABELS, type Theme } from './theme.ts';
 import type { DisplayUnits } from '../core/display-units.ts';

@@ -9,12 +9,18 @@
  * that message's origin — never '*'. The preferred height is posted as { type: 'vibrationlab:height' }.
  */
 import { resolveParams } from '../core/resolve.ts';
+import { applyLimits } from '../core/cross-key-limits.ts';
 import { VERSION } from '../core/version.ts';
 import type { ShellContext } from './context.ts';
+import type { FrameScheduler } from './frame-scheduler.ts';
 
 const MAX_MESSAGE = 16_384;
 
-export function installEmbedApi(ctx: ShellContext): { parentOrigin(): string | null } {
+/**
+ * `set` requests are coalesced like slider input (the scheduler merges them per key, one solve per frame);
+ * each still gets its own reply, sent when the solve that took it has run.
+ */
+export function installEmbedApi(ctx: ShellContext, scheduler: FrameScheduler): { parentOrigin(): string | null } {
   let parentOrigin: string | null = initialParentOrigin();
   const stateReply = (id: unknown, notices: string[] = []): Record<string, unknown> => ({
     type: 'vibrationlab:state', id, version: VERSION, demo: ctx.model.id, params: ctx.params(), t: ctx.t(),
@@ -25,12 +31,13 @@ export function installEmbedApi(ctx: ShellContext): { parentOrigin(): string | n
     if (typeof e.origin !== 'string' || e.origin === 'null' || !/^https?:\/\//.test(e.origin)) return;
     const reply = (msg: Record<string, unknown>): void => { (e.source as Window).postMessage(msg, e.origin); };
     const data: unknown = e.data;
-    let size = 0;
-    try { size = JSON.stringify(data)?.length ?? 0; } catch { size = Infinity; }
-    if (size > MAX_MESSAGE) { reply({ type: 'vibrationlab:error', message: `message too large (${size} > ${MAX_MESSAGE} characters)` }); return; }
+    // The type first (cheap), the size only of our own messages: a stranger's large message costs nothing.
     if (!data || typeof data !== 'object' || Array.isArray(data)) return;
     const m = data as Record<string, unknown>;
     if (typeof m.type !== 'string' || !m.type.startsWith('vibrationlab:')) return;
+    let size = 0;
+    try { size = JSON.stringify(data)?.length ?? 0; } catch { size = Infinity; }
+    if (size > MAX_MESSAGE) { reply({ type: 'vibrationlab:error', message: `message too large (${size} > ${MAX_MESSAGE} characters)` }); return; }
     parentOrigin = e.origin;
     const id = typeof m.id === 'string' || typeof m.id === 'number' ? m.id : undefined;
     const fail = (message: string): void => reply({ type: 'vibrationlab:error', id, message });
@@ -40,12 +47,17 @@ export function installEmbedApi(ctx: ShellContext): { parentOrigin(): string | n
         const p = m.params;
         if (!p || typeof p !== 'object' || Array.isArray(p)) { fail('set needs params: an object of parameter values'); return; }
         const entries = Object.entries(p as Record<string, unknown>).map(([k, v]) => [k, typeof v === 'number' || typeof v === 'string' ? v : String(v)] as const);
-        const locked = ctx.page().lock;
+        const locked = ctx.lock();
         const lockedKey = entries.find(([k]) => locked.includes(k));
         if (lockedKey) { fail(`${lockedKey[0]} is locked in this embed`); return; }
-        const r = resolveParams(ctx.model, entries, ctx.params());
+        // Validated against the state as it will be once pending changes have run (no flush: no solve here).
+        const base = { ...ctx.storedParams(), ...scheduler.peek() };
+        const r = resolveParams(ctx.model, entries, base);
         if (r.errors.length) { fail(r.errors.join('; ')); return; }
-        reply(stateReply(id, ctx.setParams(r.params)));
+        const limited = applyLimits(ctx.model, r.params, 'strict');
+        if (limited.errors.length) { fail(limited.errors.join('; ')); return; }
+        const patch = Object.fromEntries(r.taken.map((k) => [k, r.params[k]]));
+        scheduler.request(patch, (notices) => reply(stateReply(id, notices)));
         return;
       }
       case 'vibrationlab:time': {

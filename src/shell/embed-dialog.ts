@@ -1,6 +1,6 @@
 /** The "Embed" dialog: a copyable iframe snippet with the current parameters, hidden controls and locks. */
-import { msg } from '../i18n/messages.ts';
-import { h, uid } from '../ui/dom.ts';
+import { msg } from '../core/i18n/messages.ts';
+import { h, uid } from '../dom/html.ts';
 import { dialog } from '../ui/dialog.ts';
 import { symbolText } from '../ui/symbol.ts';
 import { copyText, embedSnippet, type EmbedOptions } from './share-link.ts';

@@ -1,8 +1,8 @@
 /** The "Export" dialog: CSV of the time series, SVG and PNG of the scene and of each plot, all offline. */
-import { msg } from '../i18n/messages.ts';
-import { h } from '../ui/dom.ts';
+import { msg } from '../core/i18n/messages.ts';
+import { h } from '../dom/html.ts';
 import { dialog } from '../ui/dialog.ts';
-import { exportCsv } from '../core/export-csv.ts';
+import { exportCsv, exportShapeCsv } from '../core/export-csv.ts';
 import { sampleGrid } from '../core/trajectory.ts';
 import { download } from './download.ts';
 import { standaloneSvg, svgToPng } from './svg-export.ts';
@@ -23,14 +23,25 @@ export function exportDialog(ctx: ShellContext): { open(): void } {
   const list = h('ul', { class: 'export-list' });
   const build = (): void => {
     list.replaceChildren();
-    if (ctx.model.kind === 'time' || ctx.traj().channels.length) {
+    const model = ctx.model;
+    if (model.kind === 'shape') {
+      // The beam exports its shape over x, as the CLI prints it (not the animation's time series).
+      const b = h('button', { type: 'button', class: 'btn', 'data-export': 'csv' }, msg.shapeCsv);
+      b.addEventListener('click', () => {
+        const shape = model.shape(ctx.params(), 101);
+        download(new Blob([exportShapeCsv(model, ctx.params(), shape)], { type: 'text/csv' }), `${base()}.csv`);
+        note.textContent = msg.savedShape(shape.x.length);
+      });
+      list.append(h('li', {}, b));
+    } else {
       const b = h('button', { type: 'button', class: 'btn', 'data-export': 'csv' }, msg.csv);
       b.addEventListener('click', () => {
         const tr = ctx.traj();
         const dt = csvStep(tr.tEnd);
         const s = sampleGrid(tr, dt);
-        download(new Blob([exportCsv(ctx.model, ctx.params(), s.t, s.series)], { type: 'text/csv' }), `${base()}.csv`);
-        note.textContent = msg.savedRows(s.t.length, dt);
+        const truncation = tr.truncated ? { reason: tr.truncated, tReached: tr.tReached } : null;
+        download(new Blob([exportCsv(model, ctx.params(), s.t, s.series, truncation)], { type: 'text/csv' }), `${base()}.csv`);
+        note.textContent = msg.savedRows(s.t.length, dt) + (truncation ? ` ${msg.savedTruncated}` : '');
       });
       list.append(h('li', {}, b));
     }

@@ -1,20 +1,22 @@
 /**
- * The one place that wires a demo: params → trajectory → frame → views, URL state, the clock, the toolbar and
- * the embed API. A parameter change re-solves and redraws synchronously; a time change only looks up.
+ * The one place that wires a demo: store → (scheduler) → solve → frame → views, the URL, the clock, the toolbar
+ * and the embed API. Parameter changes go through the frame scheduler (at most one recompute per frame, the
+ * latest value winning); a time change only looks up. The page handle's reads flush a pending change first.
  */
-import type { Derived } from '../core/demo-model.ts';
 import { defaults, type Params } from '../core/param.ts';
-import { parseQuery, type PageState } from '../core/query.ts';
-import type { Frame, Trajectory } from '../core/trajectory.ts';
+import { parseQuery } from '../core/query.ts';
+import { applyLimits } from '../core/cross-key-limits.ts';
+import { lockedChanges, withoutLocked } from '../core/locks.ts';
+import { msg } from '../core/i18n/messages.ts';
 import { unitsFromOptions, type DisplayUnits } from '../core/display-units.ts';
-import { sampleTrajectory, type Sampled } from '../plots/sampled.ts';
+import { withDisplayOptions } from '../core/display-options.ts';
 import { createStage } from '../scene/stage.ts';
 import { controlsPanel, type ControlsPanel } from '../ui/controls-panel.ts';
 import { notices as noticesArea } from '../ui/notices.ts';
 import { readouts as readoutsView, type Readouts } from '../ui/readouts.ts';
 import { transport as transportBar } from '../ui/transport.ts';
 import { createClock } from './clock.ts';
-import type { DemoView } from './demo-view.ts';
+import type { AnyView } from './demo-view.ts';
 import { buildPlots } from './build-plots.ts';
 import { buildPanels } from './build-panels.ts';
 import { urlWriter } from './url-sync.ts';
@@ -28,13 +30,12 @@ import { attachDataTable } from './data-table.ts';
 import { installEmbedApi, postHeight } from './embed-api.ts';
 import type { ShellContext } from './context.ts';
 import { installCompactLayout } from './compact-layout.ts';
+import { createStore } from './store.ts';
+import { createFrameScheduler } from './frame-scheduler.ts';
+import { recompute, redrawPlots, showFrame, type BoundViews, type Solved } from './view-bindings.ts';
+import type { DemoHandle } from './demo-handle.ts';
 
-export interface DemoHandle {
-  state(): { params: Params; t: number; playing: boolean; derived: Derived; frame: Frame; truncated: false | string };
-  setParams(p: Params): string[];
-  setTime(t: number): void;
-  play(on: boolean): void;
-}
+export type { DemoHandle } from './demo-handle.ts';
 
 function need(id: string): HTMLElement {
   const el = document.getElementById(id);
@@ -42,169 +43,160 @@ function need(id: string): HTMLElement {
   return el;
 }
 
-export function mountDemo(view: DemoView): DemoHandle {
+export function mountDemo(view: AnyView): DemoHandle {
   const { model } = view;
   const parsed = parseQuery(model, location.search);
-  const page: PageState = parsed.state;
+  const store = createStore({ ...parsed.state, time: parsed.state.t ?? 0, playing: false });
   const root = document.documentElement;
-  root.classList.toggle('embed', page.embed);
-  root.classList.toggle('no-controls', page.hideControls);
-  let theme: Theme = themeOf(page.options.theme);
-  let units: DisplayUnits = unitsFromOptions(page.options);
+  root.classList.toggle('embed', parsed.state.embed);
+  root.classList.toggle('no-controls', parsed.state.hideControls);
+  let theme: Theme = themeOf(parsed.state.options.theme);
+  let units: DisplayUnits = unitsFromOptions(parsed.state.options);
   applyTheme(theme);
   const notices = noticesArea(need('notices'));
   notices.set('url', parsed.notices);
 
-  let traj!: Trajectory;
-  let derived!: Derived;
-  let sampled!: Sampled;
-  let frame!: Frame;
-  let t = page.t ?? 0;
+  const params = (): Params => store.params();
+  const scheduler = createFrameScheduler((patch) => applyParams({ ...params(), ...patch }));
+  const request = (patch: Params): void => scheduler.request(patch);
+  const setNow = (patch: Params): string[] => {
+    let out: string[] = [];
+    scheduler.request(patch, (n) => { out = n; });
+    scheduler.flush();
+    return out;
+  };
 
   const controlsBox = need('controls');
   let panel!: ControlsPanel;
   const buildControls = (): void => {
-    panel = controlsPanel(model.params, model.presets ?? [], (key, value) => setParams({ ...page.params, [key]: value }),
-      (preset) => setParams({ ...page.params, ...preset.params }), () => setParams(defaults(model.params)), units);
+    panel = controlsPanel(model.params, model.presets ?? [], (key, value) => request({ [key]: value }),
+      (preset) => request(preset.params as Params), () => request(withoutLocked(store.get().lock, defaults(model.params))), units);
     controlsBox.replaceChildren(panel.el);
-    panel.lock(page.lock);
+    panel.lock(store.get().lock);
   };
   buildControls();
   const stage = createStage(need('scene'), view.scene.width, view.scene.height, view.scene.label);
-  const sceneUpdate = view.scene.build(stage);
   const plots = buildPlots(need('plots'), view.plots);
-  const tables = plots.map(attachDataTable);
   const readoutsBox = need('readouts');
   let ro!: Readouts;
   const buildReadouts = (): void => { ro = readoutsView(model.derived, units); readoutsBox.replaceChildren(ro.el); };
   buildReadouts();
   const writeUrl = urlWriter(model);
-  const panels = buildPanels(view.panels ?? [], need('plots'), readoutsBox, {
-    setParams: (p) => setParams({ ...page.params, ...p }),
-    params: () => ({ ...page.params }),
-    setTime: (nt) => ctx.setTime(nt),
-    play: (on) => ctx.play(on),
-  });
   const describe = liveDescription(need('scene-description'));
-
-  const clock = createClock({
-    now: () => t,
-    end: () => traj.tReached,
-    rate: () => view.playbackRate?.(page.params, derived) ?? 1,
-    advance: (nt) => showTime(nt),
-    stopped: () => { bar.show(t, traj.tEnd, clock.playing()); writeState(); },
-  });
   const bar = transportBar({
-    togglePlay: () => { if (clock.playing()) clock.pause(); else clock.play(); bar.show(t, traj.tEnd, clock.playing()); writeState(); },
-    step: (dir) => { clock.pause(); showTime(t + dir * traj.tEnd / 400); },
+    togglePlay: () => { if (clock.playing()) clock.pause(); else clock.play(); showClock(); writeState(); },
+    step: (dir) => { clock.pause(); showTime(solved.t + dir * solved.traj.tEnd / 400); },
     seek: (nt) => { clock.pause(); showTime(nt); },
     setSpeed: (s) => clock.setSpeed(s),
     setLoop: (on) => clock.setLoop(on),
     reset: () => { clock.pause(); showTime(0); },
   });
   need('transport').append(bar.el);
+  const views: BoundViews = {
+    scene: view.scene.build(stage),
+    plots,
+    tables: plots.map(attachDataTable),
+    panels: buildPanels(view.panels ?? [], need('plots'), readoutsBox, {
+      setParams: (p) => setNow(p as Params),
+      params,
+      setTime: (nt) => ctx.setTime(nt),
+      play: (on) => ctx.play(on),
+    }),
+    readouts: () => ro,
+    controls: () => panel,
+    notices,
+    units: () => units,
+    showClock: (t, tEnd) => bar.show(t, tEnd, clock.playing()),
+    setRange: (tEnd) => bar.setRange(tEnd),
+    describe: (p, d) => describe(describeState(model, p, d)),
+  };
+
+  const clock = createClock({
+    now: () => solved.t,
+    end: () => solved.traj.tReached,
+    rate: () => view.playbackRate?.(params(), solved.derived) ?? 1,
+    advance: (nt) => showTime(nt),
+    stopped: () => { showClock(); writeState(); },
+  });
+  const showClock = (): void => bar.show(solved.t, solved.traj.tEnd, clock.playing());
 
   function writeState(): void {
-    writeUrl({ ...page, t: clock.playing() ? null : t });
-  }
-
-  function redrawPlots(): void {
-    for (const p of plots) p.update({ params: page.params, derived, traj, sampled, units });
-    for (const p of plots) p.cursor(frame);
-    for (const tb of tables) tb.refresh();
-  }
-
-  function recompute(): void {
-    // Phase marks (vl:*) for the benchmark; cleared first, so they never pile up.
-    for (const m of performance.getEntriesByType('mark')) if (m.name.startsWith('vl:')) performance.clearMarks(m.name);
-    performance.mark('vl:start');
-    derived = model.derive(page.params);
-    performance.mark('vl:derive');
-    traj = model.solve(page.params);
-    performance.mark('vl:solve');
-    sampled = sampleTrajectory(traj);
-    performance.mark('vl:sample');
-    notices.set('solve', traj.truncated ? [traj.truncated] : []);
-    ro.update(derived);
-    panel.show(page.params);
-    performance.mark('vl:readouts');
-    for (const p of panels) p.update(page.params, derived, traj);
-    performance.mark('vl:panels');
-    bar.setRange(traj.tEnd);
-    t = Math.min(t, traj.tReached);
-    frame = traj.at(t);
-    redrawPlots();
-    performance.mark('vl:plots');
-    showTime(t, true);
-    performance.mark('vl:scene');
-    describe(describeState(model, page.params, derived));
+    const s = store.get();
+    writeUrl({ ...s, t: clock.playing() ? null : solved.t });
   }
 
   function showTime(nt: number, force = false): void {
-    const clamped = Math.min(Math.max(Number.isFinite(nt) ? nt : 0, 0), traj.tReached);
-    if (!force && clamped === t && frame) return;
-    t = clamped;
-    frame = traj.at(t);
-    sceneUpdate(page.params, frame, derived);
-    for (const p of plots) p.cursor(frame);
-    for (const p of panels) p.frame?.(frame, page.params);
-    bar.show(t, traj.tEnd, clock.playing());
+    const clamped = Math.min(Math.max(Number.isFinite(nt) ? nt : 0, 0), solved.traj.tReached);
+    if (!force && clamped === solved.t) return;
+    solved = { ...solved, t: clamped, frame: solved.traj.at(clamped) };
+    store.update({ time: clamped });
+    showFrame(views, params(), solved);
     if (!clock.playing()) writeState();
   }
 
-  function setParams(next: Params): string[] {
-    let p = next;
-    const msgs: string[] = [];
-    if (model.reconcile) {
-      const r = model.reconcile(p);
-      p = r.params;
-      msgs.push(...r.notices);
+  function applyParams(next: Params): string[] {
+    const r = applyLimits(model, next, 'lenient');
+    const broken = lockedChanges(store.get().lock, params(), r.params);
+    if (broken.length) {
+      // A locked key never changes from the page: the whole change is refused, and the controls show the state.
+      const refused = [msg.lockedRefused(broken.join(', '))];
+      notices.set('params', refused);
+      panel.show(params());
+      return refused;
     }
-    notices.set('params', msgs);
-    page.params = p;
-    recompute();
+    notices.set('params', r.notices);
+    store.update({ params: r.params });
+    solved = recompute(model, views, r.params, solved.t);
+    store.update({ time: solved.t });
+    refreshTeaching(r.params);
     writeState();
-    return msgs;
+    return r.notices;
   }
 
-  const statusEl = need('status');
+  let solved: Solved = recompute(model, views, params(), store.get().time);
+  if (parsed.state.t !== null && parsed.state.t > solved.traj.tReached) {
+    notices.set('url', [...parsed.notices, msg.timeClamped(parsed.state.t, solved.traj.tReached)]);
+  }
   const ctx: ShellContext = {
     model, stage, plots,
-    page: () => page, params: () => ({ ...page.params }), t: () => t, frame: () => frame, derived: () => derived,
-    traj: () => traj, playing: () => clock.playing(),
-    setParams: (p) => setParams({ ...page.params, ...p }),
-    setTime: (nt) => { clock.pause(); showTime(nt); },
-    play: (on) => { if (on) clock.play(); else clock.pause(); bar.show(t, traj.tEnd, clock.playing()); },
-    status: (msg) => { statusEl.textContent = msg; },
-    refresh: () => { buildControls(); buildReadouts(); recompute(); },
+    page: () => { scheduler.flush(); return store.get(); },
+    params: () => { scheduler.flush(); return params(); },
+    storedParams: params,
+    lock: () => store.get().lock,
+    t: () => solved.t, frame: () => solved.frame, derived: () => solved.derived,
+    traj: () => solved.traj, playing: () => clock.playing(),
+    setParams: (p) => setNow(p),
+    setTime: (nt) => { scheduler.flush(); clock.pause(); showTime(nt); },
+    play: (on) => { scheduler.flush(); if (on) clock.play(); else clock.pause(); showClock(); },
+    status: (msg) => { need('status').textContent = msg; },
+    refresh: () => { buildControls(); buildReadouts(); solved = recompute(model, views, params(), solved.t); },
   };
   const display = displayDialog(() => ({ theme, units }), (s) => {
     theme = s.theme;
     units = s.units;
     applyTheme(theme);
-    const o = { ...page.options };
-    for (const [k, v, dflt] of [['theme', theme, 'auto'], ['angle', units.angle, 'rad'], ['freq', units.freq, 'rad/s'], ['damping', units.damping, 'ratio']] as const) {
-      if (v === dflt) delete o[k]; else o[k] = v === 'rad/s' ? 'rads' : v;
-    }
-    page.options = o;
+    store.update({ options: withDisplayOptions(store.get().options, s) });
     ctx.refresh();
     writeState();
   });
   toolbar(need('toolbar'), ctx, () => display.open());
-  teachingPanel(need('teaching'), model, (p) => setParams({ ...page.params, ...p }), model.text?.instructor ?? null);
+  const refreshTeaching = teachingPanel(need('teaching'), model, (p) => setNow(p), model.text?.instructor ?? null, store.get().lock);
+  refreshTeaching(params());
 
-  recompute();
-  installCompactLayout(page.embed, () => requestAnimationFrame(() => redrawPlots()));
+  installCompactLayout(store.get().embed, () => requestAnimationFrame(() => redrawPlots(views, params(), solved)));
   installKeys(() => bar.el.querySelector<HTMLButtonElement>('[data-action="play"]')!.click());
-  new ResizeObserver(() => redrawPlots()).observe(need('plots'));
-  matchMedia('(prefers-color-scheme: dark)').addEventListener('change', () => redrawPlots());
-  const api = installEmbedApi(ctx);
+  new ResizeObserver(() => redrawPlots(views, params(), solved)).observe(need('plots'));
+  matchMedia('(prefers-color-scheme: dark)').addEventListener('change', () => redrawPlots(views, params(), solved));
+  const api = installEmbedApi(ctx, scheduler);
   postHeight(api.parentOrigin);
   const reduced = matchMedia('(prefers-reduced-motion: reduce)').matches;
-  if (page.t === null && !reduced && page.options.play !== '0') { clock.play(); bar.show(t, traj.tEnd, true); }
+  if (parsed.state.t === null && !reduced && parsed.state.options.play !== '0') { clock.play(); showClock(); }
 
   return {
-    state: () => ({ params: { ...page.params }, t, playing: clock.playing(), derived, frame, truncated: traj.truncated }),
+    state: () => {
+      scheduler.flush();
+      return { params: params(), t: solved.t, playing: clock.playing(), derived: solved.derived, frame: solved.frame, truncated: solved.traj.truncated };
+    },
     setParams: ctx.setParams,
     setTime: ctx.setTime,
     play: ctx.play,

@@ -17,7 +17,11 @@ export interface EmbedOptions {
 
 /** Only attributes LMS editors keep: src, title, width, height, loading, allow, allowfullscreen. */
 export function embedSnippet(model: DemoModel, state: PageState, o: EmbedOptions): string {
-  const src = pageUrl(model, { ...state, t: null, embed: true, hideControls: o.hideControls, lock: o.lock, options: {} });
+  const embedState = { ...state, t: null, embed: true, hideControls: o.hideControls, lock: o.lock, options: {} };
+  // From disk the page's URL is a path on this computer: the snippet names the page relative to where the
+  // folder will be hosted instead (the dialog says to put the folder on a web server first).
+  const q = serializeQuery(model, embedState);
+  const src = location.protocol === 'file:' ? `${model.id}.html${q ? `?${q}` : ''}` : pageUrl(model, embedState);
   const attr = (s: string): string => s.replace(/&/g, '&amp;').replace(/"/g, '&quot;').replace(/</g, '&lt;');
   return `<iframe src="${attr(src)}" title="${attr(`Vibration Lab: ${model.title}`)}" width="${o.width}" height="${o.height}" loading="lazy" allow="fullscreen" allowfullscreen></iframe>`;
 }

@@ -1,18 +1,22 @@
 /** "Try this" prompts (predict, then check) with buttons that set their parameters, and the instructor note. */
-import { msg } from '../i18n/messages.ts';
+import { msg } from '../core/i18n/messages.ts';
 import type { DemoModel } from '../core/demo-model.ts';
 import type { Params } from '../core/param.ts';
-import { h } from '../ui/dom.ts';
+import { h } from '../dom/html.ts';
 import { defaults } from '../core/param.ts';
 import { serializeQuery } from '../core/query.ts';
+import { lockedKeysOf } from '../core/locks.ts';
 
-export function teachingPanel(container: HTMLElement, model: DemoModel, setParams: (p: Params) => void, instructorHtml: string | null): void {
+/** Returned: refresh the prompts' buttons for the current parameters (a button that would move a locked key is disabled). */
+export function teachingPanel(container: HTMLElement, model: DemoModel, setParams: (p: Params) => void, instructorHtml: string | null, locked: readonly string[] = []): (p: Params) => void {
   const tries = model.text?.tryThis ?? [];
+  const buttons: [Params, HTMLButtonElement][] = [];
   if (tries.length) {
     const list = h('ol', { class: 'try-list' });
     tries.forEach((tt, i) => {
       const b = h('button', { type: 'button', class: 'btn btn-try', 'data-try': String(i) }, msg.setItUp);
       b.addEventListener('click', () => setParams({ ...tt.params }));
+      buttons.push([{ ...tt.params }, b]);
       list.append(h('li', {}, h('p', {}, tt.text), b));
     });
     container.append(h('section', { class: 'try-this', 'aria-labelledby': 'try-h' }, h('h2', { id: 'try-h' }, msg.tryThis), list));
@@ -28,6 +32,13 @@ export function teachingPanel(container: HTMLElement, model: DemoModel, setParam
       container.append(d);
     }
   }
+  return (p) => {
+    for (const [setting, b] of buttons) {
+      const hit = lockedKeysOf(locked, p, setting);
+      b.disabled = hit.length > 0;
+      if (hit.length) b.title = msg.lockedChanges(hit.join(', ')); else b.removeAttribute('title');
+    }
+  };
 }
 
 /**

@@ -1,5 +1,5 @@
 /** Themes: auto (follows prefers-color-scheme), light, dark, projector (high contrast, thick lines, large text). */
-import { msg } from '../i18n/messages.ts';
+import { msg } from '../core/i18n/messages.ts';
 
 export const THEMES = ['auto', 'light', 'dark', 'projector'] as const;
 export type Theme = (typeof THEMES)[number];

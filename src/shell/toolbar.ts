@@ -1,6 +1,6 @@
 /** The demo's toolbar: copy link, embed, export, display settings, fullscreen (or a new tab when not allowed). */
-import { h } from '../ui/dom.ts';
-import { msg } from '../i18n/messages.ts';
+import { h } from '../dom/html.ts';
+import { msg } from '../core/i18n/messages.ts';
 import { copyText, pageUrl } from './share-link.ts';
 import { embedDialog } from './embed-dialog.ts';
 import { exportDialog } from './export-dialog.ts';

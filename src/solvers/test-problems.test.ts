@@ -1,7 +1,7 @@
 // The test problems' exact answers are checked on their own, without any integrator: each exact solution
 // starts at y0 and satisfies its ODE (central differences), and the elliptic functions match known values.
 import { describe, it, expect } from 'vitest';
-import { ellipticK, jacobi as jacobiSnCnDn } from '../models/elliptic.ts';
+import { ellipticK, jacobi as jacobiSnCnDn } from './elliptic.ts';
 import { blowUp, exponentialDecay, forcePulse, harmonicOscillator, pendulum, pendulumPeriod, type TestProblem } from './test-problems.ts';
 
 function residual(p: TestProblem, t: number): number {

@@ -13,7 +13,7 @@
  * States are [y], [x, v], [y1, y2, y1', y2'], [y], [θ, θ'], [x, v]; time in s where it has a unit (SI).
  */
 import type { Rhs } from './ode-types.ts';
-import { ellipticK, jacobi as jacobiSnCnDn } from '../models/elliptic.ts';
+import { ellipticK, jacobi as jacobiSnCnDn } from './elliptic.ts';
 
 export interface TestProblem {
   readonly name: string;

@@ -1,6 +1,6 @@
 /** A modal dialog (native <dialog>): a title, a body and a Close button; Escape closes it. */
-import { msg } from '../i18n/messages.ts';
-import { h, uid } from './dom.ts';
+import { msg } from '../core/i18n/messages.ts';
+import { h, uid } from '../dom/html.ts';
 
 export interface Dialog {
   el: HTMLDialogElement;

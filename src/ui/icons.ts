@@ -1,5 +1,5 @@
 /** Transport icons as inline SVG (glyphs such as ⏮ are missing from many fonts). */
-import { svgEl } from '../scene/svg.ts';
+import { svgEl } from '../dom/svg.ts';
 
 const PATHS: Record<string, string> = {
   play: 'M7 4.5 L19 12 L7 19.5 Z',

@@ -1,5 +1,5 @@
 /** Visible, announced notices: refused link values, clamped parameters, truncated solves. */
-import { h } from './dom.ts';
+import { h } from '../dom/html.ts';
 
 export interface Notices {
   /** Replace the notices of one source ('url', 'solve', 'params'…). */

@@ -2,10 +2,10 @@
  * A labelled slider with units plus typed entry. The slider covers the teaching range; typed values anywhere
  * in the valid range are taken (even beyond the slider); others get a visible message and are not taken.
  */
-import { msg } from '../i18n/messages.ts';
+import { msg } from '../core/i18n/messages.ts';
 import { checkValue, describeRange, parseNumber, type NumberParam } from '../core/param.ts';
 import { formatInput, formatValue } from '../core/format.ts';
-import { h, uid } from './dom.ts';
+import { h, uid } from '../dom/html.ts';
 import { sliderScale } from './slider-scale.ts';
 import { symbolEl, symbolText } from './symbol.ts';
 import { SI_UNITS, unitView, type DisplayUnits } from '../core/display-units.ts';

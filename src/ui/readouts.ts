@@ -1,7 +1,7 @@
 /** Live derived values (ωn, fn, ζ, periods…) as a definition list; a missing value shows "—" and why. */
 import type { Derived, DerivedDesc, DerivedValue } from '../core/demo-model.ts';
 import { formatValue } from '../core/format.ts';
-import { h } from './dom.ts';
+import { h } from '../dom/html.ts';
 import { symbolEl } from './symbol.ts';
 import { SI_UNITS, unitView, type DisplayUnits } from '../core/display-units.ts';
 

@@ -1,5 +1,5 @@
 /** A plain-text symbol with an optional subscript after "_" ("ω_n" → ω<sub>n</sub>), built as DOM, not HTML. */
-import { h } from './dom.ts';
+import { h } from '../dom/html.ts';
 
 export function symbolEl(sym: string): HTMLElement {
   const i = sym.indexOf('_');

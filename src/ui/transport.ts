@@ -1,7 +1,7 @@
 /** The time controls: play/pause, step, speed (0.25×–4×), loop, and a draggable time slider with a readout. */
-import { msg } from '../i18n/messages.ts';
+import { msg } from '../core/i18n/messages.ts';
 import { formatValue } from '../core/format.ts';
-import { h, uid } from './dom.ts';
+import { h, uid } from '../dom/html.ts';
 import { icon } from './icons.ts';
 
 export interface TransportHandlers {

@@ -1,6 +1,6 @@
 /** A choice among the spec's words (load shape, end conditions, model…): a labelled select. */
 import type { WordParam } from '../core/param.ts';
-import { h, uid } from './dom.ts';
+import { h, uid } from '../dom/html.ts';
 import type { Control } from './number-control.ts';
 
 export function wordControl(d: WordParam, onChange: (v: string) => void): Control {

@@ -149,5 +149,5 @@ test('bobs are sized by mass, and a > L is clamped with a notice', async ({ page
   await box.fill('12');
   await box.press('Enter');
   expect((await demoState(page)).params.a).toBe(9);
-  await expect(page.locator('#notices')).toContainText('a must be in (0, L]');
+  await expect(page.locator('#notices')).toContainText('a must be at most L');
 });

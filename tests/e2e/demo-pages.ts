@@ -1,8 +1,10 @@
-/** The demo pages the build wrote (one per registry demo with a page): the generated tests iterate over them. */
-import { readdirSync } from 'node:fs';
-import { resolve } from 'node:path';
+/**
+ * The demo pages under test: one per demo of the registry (src/demos/registry.ts), not whatever the build
+ * happened to write. tests/e2e/pages-match-registry.spec.ts checks that the build, the gallery and these agree.
+ */
+import { demos } from '../../src/demos/registry.ts';
+import { NON_DEMO_PAGES } from '../../build/page-list.ts';
 
-export const demoPages: string[] = readdirSync(resolve(process.env.VL_DIST ?? 'dist'))
-  .filter((f) => f.endsWith('.html') && f !== 'index.html')
-  .map((f) => f.replace(/\.html$/, ''))
-  .sort();
+export const demoPages: string[] = demos.map((d) => d.id).sort();
+
+export { NON_DEMO_PAGES };

@@ -1,19 +1,31 @@
 import { describe, it, expect } from 'vitest';
 import { readFileSync } from 'node:fs';
-import path from 'node:path';
 import { absorber } from './definition.ts';
-import { defaults, type Params } from '../../core/param.ts';
+import type { AbsorberDemoParams } from './view-params.ts';
+import { defaults } from '../../core/param.ts';
 import { resolveParams } from '../../core/resolve.ts';
 import { runSim } from '../../cli/sim.ts';
 import { absorberFrequencies, denHartogOptimum, denHartogParams } from '../../models/absorber.ts';
+import { loadReference, sharedPath } from '../../../tests/support/shared-dir.ts';
 
-const shared = path.resolve(__dirname, '../../../../shared');
-const ref = JSON.parse(readFileSync(path.join(shared, 'reference/J_tuned_absorber.json'), 'utf8'));
-const spec = readFileSync(path.join(shared, 'spec/demos.md'), 'utf8');
+/** Reference J: the undamped absorber (F the force amplitude) driven from rest. */
+interface AbsorberReference {
+  cases: {
+    id: string;
+    label: string;
+    parameters: { m1: number; k1: number; mu: number; k2: number; F: number; Omega_rad_s: number };
+    time: { t1: number };
+    t: number[];
+    values: Record<string, number[]>;
+  }[];
+}
+
+const ref = loadReference<AbsorberReference>('J_tuned_absorber.json');
+const spec = readFileSync(sharedPath('spec', 'demos.md'), 'utf8');
 const section = spec.slice(spec.indexOf('## absorber'));
 const rows = section.split('\n').filter((l) => /^\| \w/.test(l) && !l.startsWith('| key')).map((l) => l.split('|').slice(1, -1).map((c) => c.trim()));
 const p0 = defaults(absorber.params);
-const withP = (q: Params): Params => ({ ...p0, ...q });
+const withP = (q: Partial<AbsorberDemoParams>): AbsorberDemoParams => ({ ...p0, ...q });
 
 function cli(args: string[]): { code: number; out: string; err: string } {
   let out = '', err = '';
@@ -40,20 +52,30 @@ describe('absorber definition against the spec', () => {
     const v = absorber.derive(p0).values;
     expect(v.wp).toBeCloseTo(Math.sqrt(200), 13);
     expect(v.wa).toBeCloseTo(Math.sqrt(40 / 0.2), 13);
-    const frf = v.frf as { r: number[]; X1: number[]; X2: number[] };
+    const frf = v.frf;
     expect(Object.keys(frf)).toEqual(['r', 'X1', 'X2']);
     expect(frf.r.length).toBe(201);
     expect(frf.r[100]).toBe(1);
     // Tuned default (k2 = μ k1): the main mass is still at r = 1 and the absorber moves −F0/k2 = −k1/k2 · xst.
-    expect(Math.abs(frf.X1[100])).toBeLessThan(1e-12);
+    expect(Math.abs(frf.X1[100] as number)).toBeLessThan(1e-12);
     expect(frf.X2[100]).toBeCloseTo(-5, 12);
   });
 
   it('FRF is signed with c2 = 0 and magnitudes with c2 > 0', () => {
-    const signed = absorber.derive(p0).values.frf as { X1: number[] };
-    expect(signed.X1.some((x) => x < 0)).toBe(true);
-    const mags = absorber.derive(withP({ c2: 1 })).values.frf as { X1: number[]; X2: number[] };
-    expect([...mags.X1, ...mags.X2].every((x) => x >= 0)).toBe(true);
+    const signed = absorber.derive(p0).values.frf;
+    expect(signed.X1.some((x) => x !== null && x < 0)).toBe(true);
+    const mags = absorber.derive(withP({ c2: 1 })).values.frf;
+    expect([...mags.X1, ...mags.X2].every((x) => x !== null && x >= 0)).toBe(true);
+  });
+
+  it('an undamped pole exactly on the grid is null with a note, not ±Infinity (issue 15 regression case)', () => {
+    // m1 = k1 = 1, mu = 1, k2 = c2 = 0: the main mass alone, its pole at r = 1 = frf.r[100].
+    const d = absorber.derive(withP({ m1: 1, k1: 1, mu: 1, k2: 0, c2: 0 }));
+    expect(d.values.frf.X1[100]).toBeNull();
+    expect(d.values.frf.X2[100]).toBeNull();
+    expect(d.values.frf.X1.filter((x) => x === null).length).toBe(1);
+    expect(d.values.frf.X1.every((x) => x === null || Number.isFinite(x))).toBe(true);
+    expect(d.notes.some((n) => n.includes('null'))).toBe(true);
   });
 });
 
@@ -64,10 +86,10 @@ describe('absorber time histories (reference J)', () => {
       const traj = absorber.solve(withP({ m1: P.m1, k1: P.k1, mu: P.mu, k2: P.k2, c2: 0, F0: P.F, Omega: P.Omega_rad_s, tEnd: c.time.t1 }));
       expect(traj.truncated).toBe(false);
       for (const ch of ['x1', 'x2']) {
-        const r: number[] = c.values[ch];
+        const r = c.values[ch];
         const peak = Math.max(...r.map(Math.abs));
         let worst = 0;
-        c.t.forEach((t: number, i: number) => { worst = Math.max(worst, Math.abs(traj.at(t)[ch] - r[i])); });
+        c.t.forEach((t, i) => { worst = Math.max(worst, Math.abs(traj.at(t)[ch] - r[i])); });
         expect(worst / peak).toBeLessThan(1e-6);
       }
       expect(traj.at(2.5).F).toBeCloseTo(P.F * Math.sin(P.Omega_rad_s * 2.5), 13);
@@ -78,7 +100,7 @@ describe('absorber time histories (reference J)', () => {
 describe('absorber presets and odd inputs', () => {
   it('presets: tuned (k2 = μ k1, Ω = ωp), untuned, Den Hartog optimum for their main system', () => {
     for (const pr of absorber.presets ?? []) expect(resolveParams(absorber, Object.entries(pr.params)).errors).toEqual([]);
-    const by = Object.fromEntries((absorber.presets ?? []).map((pr) => [pr.id, pr.params as Record<string, number>]));
+    const by = Object.fromEntries((absorber.presets ?? []).map((pr) => [pr.id, withP(pr.params)]));
     expect(Object.keys(by)).toEqual(['tuned', 'untuned', 'den-hartog']);
     const t = by.tuned;
     expect(t.k2).toBeCloseTo(t.mu * t.k1, 12);

@@ -1,55 +1,19 @@
 /** `absorber`: the pure definition (parameters, model binding, outputs) of the tuned vibration absorber demo. */
-import type { DemoModel, Preset } from '../../core/demo-model.ts';
-import { num as n } from '../../core/demo-model.ts';
+import { defineDemo } from '../../core/demo-model.ts';
 import { num } from '../../core/param-builders.ts';
-import type { Params } from '../../core/param.ts';
 import { integrate } from '../../models/integrate.ts';
-import { absorberFrequencies, absorberFrf, absorberRhs, denHartogParams, type AbsorberParams } from '../../models/absorber.ts';
+import { naturalFrequency } from '../../models/oscillator.ts';
+import { absorberFrequencies, absorberFrf, absorberRhs, denHartogParams } from '../../models/absorber.ts';
 import { absorberText } from './text.ts';
-
-type Read = AbsorberParams & { F0: number; Omega: number; tEnd: number };
-
-function read(p: Params): Read {
-  return {
-    m1: n(p, 'm1'), k1: n(p, 'k1'), mu: n(p, 'mu'), k2: n(p, 'k2'), c2: n(p, 'c2'),
-    F0: n(p, 'F0'), Omega: n(p, 'Omega'), tEnd: n(p, 'tEnd'),
-  };
-}
 
 // The presets use the default main system m1 = 1 kg, k1 = 200 N/m (ωp = √200 rad/s), μ = 0.2; for another
 // m1, k1, mu the page computes the Den Hartog values with denHartogParams(m1, k1, mu).
 // Presets are merged into the current parameters, so each carries the main system it is tuned for.
 const BASE = { m1: 1, k1: 200, mu: 0.2 };
-const WP = Math.sqrt(BASE.k1 / BASE.m1);
+const WP = naturalFrequency(BASE.k1, BASE.m1);
 const DH = denHartogParams(BASE.m1, BASE.k1, BASE.mu);
 
-const presets: readonly Preset[] = [
-  {
-    id: 'tuned',
-    label: 'Tuned',
-    description: 'k2 = μ·k1 = 40 N/m, so ωa = ωp, forced at Ω = ωp: the main mass comes to rest in steady state and the absorber '
-      + 'carries the force (X2 = −F0/k2).',
-    params: { ...BASE, k2: BASE.mu * BASE.k1, c2: 0, Omega: WP },
-  },
-  {
-    id: 'untuned',
-    label: 'Untuned',
-    description: 'k2 = 1 N/m (inside the original\'s 1–26 N/m slider, which never reaches μ·k1), forced at ωp, just below the '
-      + 'coupled natural frequency 14.18 rad/s: the steady amplitude would be 195 times the static deflection, and the main '
-      + 'mass\'s swing keeps growing through the 10 s shown (a slow beat).',
-    params: { ...BASE, k2: 1, c2: 0, Omega: WP },
-  },
-  {
-    id: 'den-hartog',
-    label: 'Den Hartog optimum',
-    description: `Den Hartog's damped absorber for μ = 0.2: f = ωa/ωp = 1/(1 + μ), k2 = ${DH.k2.toPrecision(5)} N/m, `
-      + `ζ = √(3μ/(8(1 + μ)³)) = ${DH.zeta.toPrecision(4)}, c2 = 2ζ·m2·ωp = ${DH.c2.toPrecision(5)} N·s/m: `
-      + 'the flattest main-mass response over all frequencies (peaks about √(1 + 2/μ) = 3.32 times static).',
-    params: { ...BASE, k2: DH.k2, c2: DH.c2, Omega: WP },
-  },
-];
-
-export const absorber: DemoModel = {
+export const absorber = defineDemo({
   id: 'absorber',
   title: 'Tuned vibration absorber',
   kind: 'time',
@@ -75,22 +39,44 @@ export const absorber: DemoModel = {
     { key: 'w', label: 'Natural frequencies of the pair', symbol: 'ω', unit: 'rad/s' },
     { key: 'frf', label: 'Steady amplitudes over F₀/k₁', symbol: 'X₁, X₂', unit: '', show: 'data' },
   ],
-  presets,
-  derive(p) {
-    const q = read(p);
+  presets: [
+    {
+      id: 'tuned',
+      label: 'Tuned',
+      description: 'k2 = μ·k1 = 40 N/m, so ωa = ωp, forced at Ω = ωp: the main mass comes to rest in steady state and the absorber '
+        + 'carries the force (X2 = −F0/k2).',
+      params: { ...BASE, k2: BASE.mu * BASE.k1, c2: 0, Omega: WP },
+    },
+    {
+      id: 'untuned',
+      label: 'Untuned',
+      description: 'k2 = 1 N/m (inside the original\'s 1–26 N/m slider, which never reaches μ·k1), forced at ωp, just below the '
+        + 'coupled natural frequency 14.18 rad/s: the steady amplitude would be 195 times the static deflection, and the main '
+        + 'mass\'s swing keeps growing through the 10 s shown (a slow beat).',
+      params: { ...BASE, k2: 1, c2: 0, Omega: WP },
+    },
+    {
+      id: 'den-hartog',
+      label: 'Den Hartog optimum',
+      description: `Den Hartog's damped absorber for μ = 0.2: f = ωa/ωp = 1/(1 + μ), k2 = ${DH.k2.toPrecision(5)} N/m, `
+        + `ζ = √(3μ/(8(1 + μ)³)) = ${DH.zeta.toPrecision(4)}, c2 = 2ζ·m2·ωp = ${DH.c2.toPrecision(5)} N·s/m: `
+        + 'the flattest main-mass response over all frequencies (peaks about √(1 + 2/μ) = 3.32 times static).',
+      params: { ...BASE, k2: DH.k2, c2: DH.c2, Omega: WP },
+    },
+  ],
+  derive(q) {
     const notes: string[] = [];
     const { wp, wa, w } = absorberFrequencies(q);
     const frf = absorberFrf(q);
     if (q.c2 === 0) notes.push('c2 = 0: the FRF amplitudes are signed (negative = in antiphase with the force).');
     else notes.push('c2 > 0: the FRF amplitudes are magnitudes.');
-    if (frf.X1.some((v) => !Number.isFinite(v)) || frf.X2.some((v) => !Number.isFinite(v))) {
-      notes.push('An undamped natural frequency lies exactly on the FRF grid; the amplitude there is unbounded (null).');
+    if (frf.X1.includes(null)) {
+      notes.push('An undamped natural frequency lies exactly on the FRF grid; there is no steady amplitude there (null).');
     }
     if (q.k2 === 0) notes.push('k2 = 0: the absorber is not held by a spring (ωa = 0).');
     return { values: { wp, wa, w, frf }, notes };
   },
-  solve(p) {
-    const q = read(p);
+  solve(q) {
     const { w } = absorberFrequencies(q);
     const wMax = Math.max(w[1], q.Omega);
     // Size of the motion: the static deflection F0/k1, and at most the resonance growth is left to rtol.
@@ -103,4 +89,4 @@ export const absorber: DemoModel = {
       (t, y, out) => { out[0] = y[0]; out[1] = y[1]; out[2] = q.F0 * Math.sin(q.Omega * t); },
     );
   },
-};
+});

@@ -1,12 +1,15 @@
 /** Page text of `absorber` (rendered at build time). */
 import type { DemoText } from '../../core/demo-text.ts';
+import { card } from './card.ts';
 import { denHartogParams } from '../../models/absorber.ts';
+import { naturalFrequency } from '../../models/oscillator.ts';
 
-const WP = Math.sqrt(200);
+const WP = naturalFrequency(200, 1);
 const TUNED = { m1: 1, k1: 200, mu: 0.2, k2: 40, c2: 0, F0: 10, Omega: WP, tEnd: 10 };
 const DH = denHartogParams(1, 200, 0.2);
 
 export const absorberText: DemoText = {
+  card,
   summary: 'A small mass on a spring, tuned to the forcing, stops a driven machine; with damping, Den Hartog\'s optimum keeps it quiet at every frequency.',
   topics: ['two degrees of freedom', 'anti-resonance', 'forced response', 'Den Hartog optimum', 'fixed points'],
   category: 'applications',

@@ -4,35 +4,35 @@
  * fixed points P and Q of the current tuning, and buttons that tune the absorber to Ω or to the optimum.
  */
 import type { PanelSpec } from '../../shell/panel.ts';
-import { num } from '../../core/demo-model.ts';
 import { formatValue } from '../../core/format.ts';
 import { denHartogParams, fixedPoints } from '../../models/absorber.ts';
-import { h } from '../../ui/dom.ts';
-import { absorberOf, tuningOf } from './view-params.ts';
+import { h } from '../../dom/html.ts';
+import { tuningOf, type AbsorberDemoParams, type AbsorberDerived } from './view-params.ts';
 
 const fmt = (x: number, d = 4): string => formatValue(x, d);
 
-export const tuningPanel: PanelSpec = {
+export const tuningPanel: PanelSpec<AbsorberDemoParams, AbsorberDerived> = {
   id: 'tuning',
   title: 'Tuning',
   place: 'info',
   build(el, api) {
     const cell = (key: string): HTMLElement => h('td', { 'data-tuning': key });
     const rows = ['f', 'zeta', 'k2', 'c2'] as const;
-    const now = Object.fromEntries(rows.map((k) => [k, cell(`${k}-now`)])) as Record<(typeof rows)[number], HTMLElement>;
-    const opt = Object.fromEntries(rows.map((k) => [k, cell(`${k}-opt`)])) as Record<(typeof rows)[number], HTMLElement>;
-    const heads: Record<(typeof rows)[number], string> = { f: 'f = ωa/ωp', zeta: 'ζ = c₂/(2m₂ωp)', k2: 'k₂ [N/m]', c2: 'c₂ [N·s/m]' };
+    type Row = (typeof rows)[number];
+    const cells = (col: string): Record<Row, HTMLElement> => ({ f: cell(`f-${col}`), zeta: cell(`zeta-${col}`), k2: cell(`k2-${col}`), c2: cell(`c2-${col}`) });
+    const now = cells('now');
+    const opt = cells('opt');
+    const heads: Record<Row, string> = { f: 'f = ωa/ωp', zeta: 'ζ = c₂/(2m₂ωp)', k2: 'k₂ [N/m]', c2: 'c₂ [N·s/m]' };
     const pq = h('p', { class: 'tuning-note', 'data-tuning': 'pq' });
     const toOmega = h('button', { type: 'button', class: 'btn', 'data-action': 'tune-omega' }, 'Tune to Ω (c₂ = 0)');
     const toOpt = h('button', { type: 'button', class: 'btn', 'data-action': 'den-hartog' }, 'Den Hartog optimum');
     toOmega.addEventListener('click', () => {
-      const p = api.params();
-      const q = absorberOf(p);
-      const W = num(p, 'Omega');
+      const q = api.params();
+      const W = q.Omega;
       api.setParams({ k2: q.mu * q.m1 * W * W, c2: 0 });
     });
     toOpt.addEventListener('click', () => {
-      const q = absorberOf(api.params());
+      const q = api.params();
       const o = denHartogParams(q.m1, q.k1, q.mu);
       api.setParams({ k2: o.k2, c2: o.c2 });
     });
@@ -45,8 +45,7 @@ export const tuningPanel: PanelSpec = {
       h('div', { class: 'tuning-buttons' }, toOmega, toOpt),
     );
     return {
-      update(p) {
-        const q = absorberOf(p);
+      update(q) {
         const { f, zeta } = tuningOf(q);
         const o = denHartogParams(q.m1, q.k1, q.mu);
         const { P, Q } = fixedPoints(q.mu, f);

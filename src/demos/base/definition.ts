@@ -1,20 +1,12 @@
 /** `base`: the pure definition (parameters, model binding, outputs) of the harmonic base-motion demo. */
-import type { DemoModel } from '../../core/demo-model.ts';
-import { num as n } from '../../core/demo-model.ts';
+import { defineDemo } from '../../core/demo-model.ts';
 import { num } from '../../core/param-builders.ts';
-import type { Params } from '../../core/param.ts';
 import { integrate } from '../../models/integrate.ts';
-import { baseRhs, isUndampedResonance, phase, transmissibility, type BaseParams } from '../../models/base-excitation.ts';
+import { naturalFrequency } from '../../models/oscillator.ts';
+import { baseRhs, isUndampedResonance, phase, transmissibility } from '../../models/base-excitation.ts';
 import { baseText } from './text.ts';
 
-function read(p: Params): BaseParams & { tEnd: number } {
-  return {
-    m: n(p, 'm'), k: n(p, 'k'), zeta: n(p, 'zeta'), Z: n(p, 'Z'), r: n(p, 'r'),
-    x0: n(p, 'x0'), v0: n(p, 'v0'), tEnd: n(p, 'tEnd'),
-  };
-}
-
-export const base: DemoModel = {
+export const base = defineDemo({
   id: 'base',
   title: 'Harmonic base motion',
   kind: 'time',
@@ -41,42 +33,41 @@ export const base: DemoModel = {
     { key: 'phase', label: 'Phase lag of x behind z', symbol: 'φ', unit: 'rad' },
   ],
   derive(p) {
-    const q = read(p);
-    const wn = Math.sqrt(q.k / q.m);
+    const wn = naturalFrequency(p.k, p.m);
     const notes: string[] = [];
-    let TR: number | null = transmissibility(q.r, q.zeta);
-    let ph: number | null = phase(q.r, q.zeta);
-    if (isUndampedResonance(q.r, q.zeta)) {
+    let TR: number | null = transmissibility(p.r, p.zeta);
+    let ph: number | null = phase(p.r, p.zeta);
+    if (isUndampedResonance(p.r, p.zeta)) {
       TR = null;
       ph = null;
       notes.push('Undamped resonance (ζ = 0, r = 1): there is no steady state, the amplitude grows in proportion to time, so TR and the phase are null.');
     }
-    return { values: { wn, Omega: q.r * wn, TR, phase: ph }, notes };
+    return { values: { wn, Omega: p.r * wn, TR, phase: ph }, notes };
   },
   solve(p) {
-    const q = read(p);
-    const wn = Math.sqrt(q.k / q.m);
-    const W = q.r * wn;
+    const wn = naturalFrequency(p.k, p.m);
+    const W = p.r * wn;
     // Displacement scale: the start, the base, and the steady response (at undamped resonance the response
     // grows like Z ωn t / 2, so its size at the end).
-    const tr = isUndampedResonance(q.r, q.zeta) ? 1 + 0.5 * wn * q.tEnd : transmissibility(q.r, q.zeta);
-    const amp = Math.max(Math.abs(q.x0), Math.abs(q.v0) / wn, q.Z * Math.max(1, tr)) || q.Z || 1;
+    const tr = isUndampedResonance(p.r, p.zeta) ? 1 + 0.5 * wn * p.tEnd : transmissibility(p.r, p.zeta);
+    const amp = Math.max(Math.abs(p.x0), Math.abs(p.v0) / wn, p.Z * Math.max(1, tr)) || p.Z || 1;
     const fastest = Math.max(wn, W);
+    const { Z } = p;
     return integrate(
       {
-        rhs: baseRhs(q),
-        y0: [q.x0, q.v0],
-        tEnd: q.tEnd,
+        rhs: baseRhs(p),
+        y0: [p.x0, p.v0],
+        tEnd: p.tEnd,
         scale: [amp, amp * fastest],
         shortestPeriod: (2 * Math.PI) / fastest,
       },
       ['x', 'z', 'w'],
       (t, y, out) => {
-        const z = q.Z * Math.cos(W * t);
+        const z = Z * Math.cos(W * t);
         out[0] = y[0];
         out[1] = z;
         out[2] = y[0] - z;
       },
     );
   },
-};
+});

@@ -5,16 +5,16 @@
  * of size about √(Δx² + (Δv/ωn)²), and it only decays. Undamped at resonance there is no steady state: the
  * amplitude grows like Z ωn t / 2, so its size at the end of the run.
  */
-import { num } from '../../core/demo-model.ts';
-import type { Params } from '../../core/param.ts';
+import type { ParamsOfDemo } from '../../core/demo-model.ts';
 import { isUndampedResonance, phase, transmissibility } from '../../models/base-excitation.ts';
+import { freeResponseSize, naturalFrequency } from '../../models/oscillator.ts';
+import type { base } from './definition.ts';
 
-export function baseDisplayAmplitude(p: Params): number {
-  const m = num(p, 'm'), k = num(p, 'k'), zeta = num(p, 'zeta'), Z = num(p, 'Z'), r = num(p, 'r');
-  const x0 = num(p, 'x0'), v0 = num(p, 'v0');
-  const wn = Math.sqrt(k / m), W = r * wn;
-  if (isUndampedResonance(r, zeta)) return Math.max(Math.abs(x0), Math.abs(v0) / wn) + Z * (1 + 0.5 * wn * num(p, 'tEnd'));
+export function baseDisplayAmplitude(p: ParamsOfDemo<typeof base>): number {
+  const { zeta, Z, r, x0, v0 } = p;
+  const wn = naturalFrequency(p.k, p.m), W = r * wn;
+  if (isUndampedResonance(r, zeta)) return Math.max(Math.abs(x0), Math.abs(v0) / wn) + Z * (1 + 0.5 * wn * p.tEnd);
   const A = Z * transmissibility(r, zeta), ph = phase(r, zeta);
-  const transient = Math.hypot(x0 - A * Math.cos(ph), (v0 - A * W * Math.sin(ph)) / wn);
+  const transient = freeResponseSize(x0 - A * Math.cos(ph), v0 - A * W * Math.sin(ph), wn);
   return Math.max(Z, A + transient) || 1e-3;
 }

@@ -1,7 +1,9 @@
 /** Page text of `base` (rendered at build time). */
 import type { DemoText } from '../../core/demo-text.ts';
+import { card } from './card.ts';
 
 export const baseText: DemoText = {
+  card,
   summary: 'A mass on a spring and dashpot whose support is shaken harmonically: transmissibility and isolation.',
   topics: ['base excitation', 'transmissibility', 'vibration isolation', 'phase lag'],
   category: 'sdof',

@@ -2,18 +2,20 @@
  * `base`: the wall (the base) moves with z(t) and the block follows with x(t); x and z, the stretch w = x − z,
  * and the transmissibility and phase against r with the current r marked.
  */
-import type { DemoView, SceneSpec } from '../../shell/demo-view.ts';
+import type { DerivedValues, ParamsOfDemo } from '../../core/demo-model.ts';
+import type { Params } from '../../core/param.ts';
+import { defineView } from '../../shell/demo-view.ts';
+import type { SceneSpec } from '../../scene/scene-spec.ts';
 import { label } from '../../scene/parts.ts';
-import { num } from '../../core/demo-model.ts';
 import { formatValue } from '../../core/format.ts';
-import { springDamperBlock } from '../../scene/spring-damper-block.ts';
+import { springDamperBlock } from '../shared/spring-damper-block-scene.ts';
 import { transmissibility } from '../../models/base-excitation.ts';
 import { base } from './definition.ts';
 import { baseDisplayAmplitude } from './display-amplitude.ts';
 import { phaseCurves, rRange, transmissibilityCurves } from './response-curves.ts';
 
 /** The SDOF scene with a fixed caption over the wall, so the moving wall reads as the shaken base. */
-function withBaseLabel(inner: SceneSpec): SceneSpec {
+function withBaseLabel<P extends Params, D extends DerivedValues>(inner: SceneSpec<P, D>): SceneSpec<P, D> {
   return {
     ...inner,
     build(stage) {
@@ -26,13 +28,15 @@ function withBaseLabel(inner: SceneSpec): SceneSpec {
 
 const R_AXIS = { label: 'Frequency ratio r = Ω/ωn (faint: ζ = 0.05 … 1)', unit: '' };
 
-export const baseView: DemoView = {
+type P = ParamsOfDemo<typeof base>;
+
+export const baseView = defineView({
   model: base,
-  scene: withBaseLabel(springDamperBlock({
+  scene: withBaseLabel(springDamperBlock<P>({
     label: 'A block on a spring and dashpot whose wall (the base) is shaken back and forth',
     amplitude: baseDisplayAmplitude,
     baseChannel: 'z',
-    showDashpot: (p) => num(p, 'zeta') > 0,
+    showDashpot: (p) => p.zeta > 0,
   })),
   plots: [
     {
@@ -46,31 +50,33 @@ export const baseView: DemoView = {
     {
       kind: 'curve', id: 'tr', title: 'Transmissibility |X/Z|',
       x: R_AXIS, y: { label: '|X/Z|', unit: '', scale: 'log' },
-      curves: (p) => transmissibilityCurves(rRange(num(p, 'r'))[1], num(p, 'zeta')),
+      curves: (p) => transmissibilityCurves(rRange(p.r)[1], p.zeta),
       // Undamped at r = 1 there is no steady state: TR is null and nothing is marked.
       markers: (p, d) => {
         const tr = d.values.TR;
-        return typeof tr === 'number' ? [{ x: num(p, 'r'), y: tr, label: `TR = ${formatValue(tr, 3)}` }] : [];
+        return tr !== null ? [{ x: p.r, y: tr, label: `TR = ${formatValue(tr, 3)}` }] : [];
       },
       guides: () => [{ x: Math.SQRT2, label: '√2' }],
-      xDomain: (p) => rRange(num(p, 'r')),
+      xDomain: (p) => rRange(p.r),
       // Log axis from strong isolation to a sharp resonance; widened to keep the marker in view.
       yDomain: (p) => {
-        const tr = transmissibility(num(p, 'r'), num(p, 'zeta'));
+        const tr = transmissibility(p.r, p.zeta);
         return Number.isFinite(tr) ? [Math.min(0.03, tr / 1.5), Math.max(30, tr * 1.5)] : [0.03, 30];
       },
     },
     {
       kind: 'curve', id: 'phase', title: 'Phase lag of x behind z',
       x: R_AXIS, y: { label: 'φ', unit: 'rad' },
-      curves: (p) => phaseCurves(rRange(num(p, 'r'))[1], num(p, 'zeta')),
+      curves: (p) => phaseCurves(rRange(p.r)[1], p.zeta),
       markers: (p, d) => {
         const ph = d.values.phase;
-        return typeof ph === 'number' ? [{ x: num(p, 'r'), y: ph }] : [];
+        return ph !== null ? [{ x: p.r, y: ph }] : [];
       },
       guides: () => [{ x: 1, label: 'r = 1' }],
-      xDomain: (p) => rRange(num(p, 'r')),
+      xDomain: (p) => rRange(p.r),
       yDomain: () => [0, Math.PI],
     },
   ],
-};
+});
+
+export default baseView;

@@ -1,20 +1,16 @@
 import { describe, it, expect } from 'vitest';
-import fs from 'node:fs';
-import path from 'node:path';
-import { fileURLToPath } from 'node:url';
-import { beam, BEAM_PERIODS_SHOWN } from './definition.ts';
-import { checkValue, defaults, type NumberParam, type Params } from '../../core/param.ts';
+import { beam, BEAM_PERIODS_SHOWN, type BeamParams } from './definition.ts';
+import { checkValue, defaults, type NumberParam } from '../../core/param.ts';
 import { resolveParams } from '../../core/resolve.ts';
+import type { BeamBc } from '../../models/beam/end-conditions.ts';
+import { loadReference } from '../../../tests/support/shared-dir.ts';
 
-// src/demos/beam → repo root three levels up; the shared folder sits beside the repo.
-const here = path.dirname(fileURLToPath(import.meta.url));
-const ref = JSON.parse(fs.readFileSync(path.resolve(here, '../../../../shared/reference/E_beam_modes.json'), 'utf8')) as {
-  cases: { label: string; mode_shapes_101pt_modes1to6: number[][]; interior_nodes_x_over_L_modes1to8: number[][]; natural_frequencies_demo_data: { omega_n_rad_s: number[] } }[];
-};
+const ref = loadReference<{
+  cases: { label: BeamBc; mode_shapes_101pt_modes1to6: number[][]; interior_nodes_x_over_L_modes1to8: number[][]; natural_frequencies_demo_data: { omega_n_rad_s: number[] } }[];
+}>('E_beam_modes.json');
 
-const p0 = defaults(beam.params);
-const withP = (q: Params): Params => ({ ...p0, ...q });
-const arr = (v: unknown): number[] => v as number[];
+const p0: BeamParams = defaults(beam.params);
+const withP = (q: Partial<BeamParams>): BeamParams => ({ ...p0, ...q });
 
 describe('beam definition', () => {
   it('has the spec keys, defaults, slider and valid ranges, log sliders for E, ρ, A, I', () => {
@@ -52,29 +48,29 @@ describe('beam definition', () => {
     const d = beam.derive(p0).values;
     // Blevins' λ1 = 1.87510407 for the cantilever, and the default 50 × 10 mm steel bar.
     const w1 = 1.87510407 ** 2 * Math.sqrt((200e9 * 4.1667e-9) / (7850 * 5e-4 * 1));
-    expect(Math.abs(arr(d.omega)[0] / w1 - 1)).toBeLessThan(1e-8);
-    expect(arr(d.betaL)).toHaveLength(8);
-    expect(arr(d.f)[3]).toBeCloseTo(arr(d.omega)[3] / (2 * Math.PI), 10);
-    expect(d.wn).toBe(arr(d.omega)[0]);
-    expect(d.Tn).toBeCloseTo(1 / (d.fn as number), 14);
+    expect(Math.abs(d.omega[0] / w1 - 1)).toBeLessThan(1e-8);
+    expect(d.betaL).toHaveLength(8);
+    expect(d.f[3]).toBeCloseTo(d.omega[3] / (2 * Math.PI), 10);
+    expect(d.wn).toBe(d.omega[0]);
+    expect(d.Tn).toBeCloseTo(1 / d.fn, 14);
     const d12 = beam.derive(withP({ mode: 12, L: 2 })).values;
-    expect(arr(d12.omega)).toHaveLength(12);
+    expect(d12.omega).toHaveLength(12);
     // ω ∝ 1/L²
-    expect(arr(d12.omega)[0] / arr(d.omega)[0]).toBeCloseTo(0.25, 13);
+    expect(d12.omega[0] / d.omega[0]).toBeCloseTo(0.25, 13);
   });
 
   it('matches the reference ωn for the original data set (every case)', () => {
     const orig = (beam.presets ?? []).find((x) => x.id === 'original')!.params;
     for (const c of ref.cases) {
       const d = beam.derive(withP({ ...orig, bc: c.label })).values;
-      c.natural_frequencies_demo_data.omega_n_rad_s.forEach((w, i) => expect(Math.abs(arr(d.omega)[i] / w - 1)).toBeLessThan(1e-10));
+      c.natural_frequencies_demo_data.omega_n_rad_s.forEach((w, i) => expect(Math.abs(d.omega[i] / w - 1)).toBeLessThan(1e-10));
     }
   });
 
   it('shape(): points equally spaced on [0, L] and φ of the selected mode (reference, 101 points)', () => {
     for (const c of ref.cases) {
       for (const mode of [1, 4, 6]) {
-        const s = beam.shape!(withP({ bc: c.label, mode, L: 2.5 }), 101);
+        const s = beam.shape(withP({ bc: c.label, mode, L: 2.5 }), 101);
         expect(s.x).toHaveLength(101);
         expect(s.x[0]).toBe(0);
         expect(s.x[100]).toBe(2.5);
@@ -82,33 +78,33 @@ describe('beam definition', () => {
         s.series.phi.forEach((v, j) => expect(Math.abs(v - c.mode_shapes_101pt_modes1to6[mode - 1][j])).toBeLessThan(1e-9));
       }
     }
-    expect(Object.keys(beam.shape!(p0, 2).series)).toEqual(['phi']);
+    expect(Object.keys(beam.shape(p0, 2).series)).toEqual(['phi']);
   });
 
   it('derives the interior nodes of the selected mode (reference) and σn, null for pinned-pinned', () => {
     for (const c of ref.cases) {
       const d = beam.derive(withP({ bc: c.label, mode: 5 })).values;
-      const nodes = arr(d.nodes);
+      const nodes = d.nodes;
       expect(nodes).toHaveLength(c.interior_nodes_x_over_L_modes1to8[4].length);
       nodes.forEach((x, i) => expect(Math.abs(x - c.interior_nodes_x_over_L_modes1to8[4][i])).toBeLessThan(1e-10));
     }
     const pp = beam.derive(withP({ bc: 'pinned-pinned' }));
     expect(pp.values.sigma).toBeNull();
     expect(pp.notes.join(' ')).toMatch(/σ/);
-    expect(arr(beam.derive(p0).values.sigma)[0]).toBeCloseTo(0.734095514, 9);
+    expect(beam.derive(p0).values.sigma![0]).toBeCloseTo(0.734095514, 9);
     expect(beam.derive(p0).notes).toEqual([]);
   });
 
   it('free-free: mode 1 is the first flexible mode (βL ≈ 4.730) and a note names the rigid modes', () => {
     const d = beam.derive(withP({ bc: 'free-free' }));
-    expect(arr(d.values.betaL)[0]).toBeCloseTo(4.73004074, 8);
-    expect(arr(d.values.nodes)).toHaveLength(2);
+    expect(d.values.betaL[0]).toBeCloseTo(4.73004074, 8);
+    expect(d.values.nodes).toHaveLength(2);
     expect(d.notes.join(' ')).toMatch(/two rigid-body modes.*ω = 0/);
   });
 
   it('solve(): q = sin(ωn t) in true time over three periods of the selected mode', () => {
     for (const q of [p0, withP({ bc: 'clamped-clamped', mode: 17 }), withP({ E: 3e7, I: 170, A: 8.84, rho: 7.86e3, L: 15 })]) {
-      const wn = beam.derive(q).values.wn as number;
+      const wn = beam.derive(q).values.wn;
       const traj = beam.solve(q);
       expect(traj.channels).toEqual(['q']);
       expect(traj.tEnd).toBeCloseTo((BEAM_PERIODS_SHOWN * 2 * Math.PI) / wn, 14);
@@ -122,13 +118,13 @@ describe('beam definition', () => {
   });
 
   it('solve(), superposition view: the axis spans three periods of the slowest mode with a nonzero amplitude', () => {
-    const w = arr(beam.derive(p0).values.omega);
-    const at = (q: Params): number => beam.solve(withP({ view: 'superposition', mode: 6, ...q })).tEnd;
+    const w = beam.derive(p0).values.omega;
+    const at = (q: Partial<BeamParams>): number => beam.solve(withP({ view: 'superposition', mode: 6, ...q })).tEnd;
     expect(at({})).toBeCloseTo((BEAM_PERIODS_SHOWN * 2 * Math.PI) / w[0], 14);
     expect(at({ a2: 0.5, a4: 1 })).toBeCloseTo((BEAM_PERIODS_SHOWN * 2 * Math.PI) / w[1], 14);
     // The channel stays the selected mode's q; the page-only keys change neither derived values nor the shape.
     expect(beam.solve(withP({ view: 'superposition', mode: 6 })).channels).toEqual(['q']);
     expect(beam.derive(withP({ view: 'superposition', a1: 1 })).values).toEqual(beam.derive(p0).values);
-    expect(beam.shape!(withP({ view: 'superposition', a3: 1, rigid: 'show' }), 11)).toEqual(beam.shape!(p0, 11));
+    expect(beam.shape(withP({ view: 'superposition', a3: 1, rigid: 'show' }), 11)).toEqual(beam.shape(p0, 11));
   });
 });

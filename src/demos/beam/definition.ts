@@ -8,12 +8,10 @@
  * amplitude. Playing that in real time is pointless above a few Hz, so the page should run its clock slowed
  * down by the factor Tn/(1 s) (one period per second of wall time) and label the axis in true seconds.
  */
-import type { DemoModel } from '../../core/demo-model.ts';
-import { num as n, word } from '../../core/demo-model.ts';
+import { defineDemo, type DerivedOfDemo, type ParamsOfDemo } from '../../core/demo-model.ts';
 import { num, words } from '../../core/param-builders.ts';
-import type { Params } from '../../core/param.ts';
 import { fromFunction } from '../../core/trajectory.ts';
-import { BEAM_BCS, BEAM_BC_LABELS, betaL, isBeamBc, type BeamBc } from '../../models/beam/end-conditions.ts';
+import { BEAM_BCS, BEAM_BC_LABELS, betaL, type BeamBc } from '../../models/beam/end-conditions.ts';
 import { beamMode } from '../../models/beam/mode-shape.ts';
 import { interiorNodes } from '../../models/beam/nodes.ts';
 import { beamOmega, type BeamSection } from '../../models/beam/frequencies.ts';
@@ -24,38 +22,33 @@ export const BEAM_PERIODS_SHOWN = 3;
 
 /** Modes the page's superposition view adds up (amplitudes a1…a4). */
 export const SUPERPOSED_MODES = 4;
-const AMP_KEYS = ['a1', 'a2', 'a3', 'a4'] as const;
+/** The keys of the superposition view's modal amplitudes a1…a4 (page-only parameters). */
+export const AMP_KEYS = ['a1', 'a2', 'a3', 'a4'] as const;
+export type AmplitudeKey = (typeof AMP_KEYS)[number];
 
 /**
- * The page's superposition view: the modal amplitudes a1…a4 (0 when absent). Page-only keys: they change
- * neither the CLI's derived values nor its mode-shape series.
+ * The page's superposition view: the modal amplitudes a1…a4. Page-only keys: they change neither the CLI's
+ * derived values nor its mode-shape series.
  */
-export function superposedAmplitudes(p: Params): number[] {
-  return AMP_KEYS.map((k) => (typeof p[k] === 'number' ? (p[k] as number) : 0));
+export function superposedAmplitudes(p: Readonly<Record<AmplitudeKey, number>>): number[] {
+  return AMP_KEYS.map((k) => p[k]);
 }
 
-/** ω of the slowest mode the superposition view adds up (mode 1 when every amplitude is 0). */
-function slowestSuperposedOmega(p: Params): number {
-  const q = read(p);
-  const k = Math.max(0, superposedAmplitudes(p).findIndex((a) => a !== 0));
-  return beamOmega(betaL(q.bc, k + 1), q);
-}
-
-interface BeamParams extends BeamSection {
+/** What the mode formulas read: the end conditions, the selected mode and the section. */
+interface ModeInput extends BeamSection {
   bc: BeamBc;
   mode: number;
 }
 
-function read(p: Params): BeamParams {
-  const bc = word(p, 'bc');
-  if (!isBeamBc(bc)) throw new TypeError(`bc must be one of ${BEAM_BCS.join(', ')}, not ${bc}`);
-  return { bc, mode: n(p, 'mode'), E: n(p, 'E'), rho: n(p, 'rho'), A: n(p, 'A'), I: n(p, 'I'), L: n(p, 'L') };
+/** ω of the slowest mode the superposition view adds up (mode 1 when every amplitude is 0). */
+function slowestSuperposedOmega(p: ModeInput & Readonly<Record<AmplitudeKey, number>>): number {
+  const k = Math.max(0, superposedAmplitudes(p).findIndex((a) => a !== 0));
+  return beamOmega(betaL(p.bc, k + 1), p);
 }
 
 /** ωn (rad/s) of the selected mode. */
-export function beamModeOmega(p: Params): number {
-  const q = read(p);
-  return beamOmega(betaL(q.bc, q.mode), q);
+export function beamModeOmega(p: ModeInput): number {
+  return beamOmega(betaL(p.bc, p.mode), p);
 }
 
 // Sections of the material presets (rectangular, width × depth, bending about the width):
@@ -63,7 +56,7 @@ export function beamModeOmega(p: Params): number {
 const FLAT_BAR = { A: 5e-4, I: 4.1667e-9 }; // 50 mm × 10 mm steel or aluminium flat bar, 1 m long
 const JOIST = { A: 5e-3, I: 4.1667e-6 }; // 50 mm × 100 mm timber joist on edge, 4 m span
 
-export const beam: DemoModel = {
+export const beam = defineDemo({
   id: 'beam',
   title: 'Beam vibration modes',
   kind: 'shape',
@@ -103,37 +96,36 @@ export const beam: DemoModel = {
   ],
   text: beamText,
   derive(p) {
-    const q = read(p);
-    const count = Math.max(8, q.mode);
+    const count = Math.max(8, p.mode);
     const notes: string[] = [];
     const bl: number[] = [];
     const omega: number[] = [];
     const f: number[] = [];
     const sigma: number[] = [];
     for (let k = 1; k <= count; k++) {
-      const m = beamMode(q.bc, k);
-      const w = beamOmega(m.betaL, q);
+      const m = beamMode(p.bc, k);
+      const w = beamOmega(m.betaL, p);
       bl.push(m.betaL);
       omega.push(w);
       f.push(w / (2 * Math.PI));
       if (m.sigma !== null) sigma.push(m.sigma);
     }
-    if (q.bc === 'pinned-pinned') notes.push('σn does not exist for pinned–pinned: φn = √2 sin(nπx/L) has no hyperbolic part.');
-    if (q.bc === 'free-free') {
+    if (p.bc === 'pinned-pinned') notes.push('σn does not exist for pinned–pinned: φn = √2 sin(nπx/L) has no hyperbolic part.');
+    if (p.bc === 'free-free') {
       notes.push('Free–free: two rigid-body modes (translation and rotation) exist at ω = 0; the modes numbered here are the flexible ones (mode 1: βL ≈ 4.730).');
     }
-    const wn = omega[q.mode - 1];
+    const wn = omega[p.mode - 1];
     return {
       values: {
-        betaLn: bl[q.mode - 1],
+        betaLn: bl[p.mode - 1],
         wn,
         fn: wn / (2 * Math.PI),
         Tn: (2 * Math.PI) / wn,
-        nodes: interiorNodes(beamMode(q.bc, q.mode)),
+        nodes: interiorNodes(beamMode(p.bc, p.mode)),
         betaL: bl,
         omega,
         f,
-        sigma: q.bc === 'pinned-pinned' ? null : sigma,
+        sigma: p.bc === 'pinned-pinned' ? null : sigma,
       },
       notes,
     };
@@ -147,17 +139,21 @@ export const beam: DemoModel = {
     return fromFunction(tEnd, ['q'], (t, out) => { out[0] = Math.sin(wn * t); });
   },
   shape(p, points) {
-    const q = read(p);
-    const m = beamMode(q.bc, q.mode);
+    const m = beamMode(p.bc, p.mode);
     const x: number[] = [];
     const phi: number[] = [];
     const last = points - 1;
     for (let i = 0; i < points; i++) {
       // ξ = i/(N−1) exactly (not x/L after rounding), and the last point is exactly L.
       const xi = i / last;
-      x.push(i === last ? q.L : xi * q.L);
+      x.push(i === last ? p.L : xi * p.L);
       phi.push(m.phi(xi));
     }
     return { x, series: { phi } };
   },
-};
+});
+
+/** The typed parameters of `beam` (its view, scene and panels use them). */
+export type BeamParams = ParamsOfDemo<typeof beam>;
+/** The typed derived values of `beam`. */
+export type BeamDerived = DerivedOfDemo<typeof beam>;

@@ -3,15 +3,13 @@
  * w = φn(x)·q(t) (q from the trajectory), or the superposition Σ aₙ φₙ(x) sin ωₙ t of modes 1–4.
  */
 import type { Derived } from '../../core/demo-model.ts';
-import type { Params } from '../../core/param.ts';
 import type { Frame } from '../../core/trajectory.ts';
 import { formatValue } from '../../core/format.ts';
-import { isBeamBc, type BeamBc } from '../../models/beam/end-conditions.ts';
 import { beamMode } from '../../models/beam/mode-shape.ts';
 import { superposition } from '../../models/beam/superposition.ts';
-import type { BeamDrawing } from '../../scene/beam-scene.ts';
-import { beamSamples } from '../../scene/beam-geometry.ts';
-import { superposedAmplitudes, SUPERPOSED_MODES } from './definition.ts';
+import type { BeamDrawing } from './scene.ts';
+import { beamSamples } from './geometry.ts';
+import { superposedAmplitudes, SUPERPOSED_MODES, type BeamDerived, type BeamParams } from './definition.ts';
 import { beamSlowdown, formatDuration, slowdownText } from './playback.ts';
 
 const SUB = '₀₁₂₃₄₅₆₇₈₉';
@@ -20,21 +18,16 @@ export function sub(s: string, n: number): string {
   return s + String(n).split('').map((c) => SUB[Number(c)]).join('');
 }
 
-export function bcOf(p: Params): BeamBc {
-  const bc = String(p.bc);
-  return isBeamBc(bc) ? bc : 'clamped-free';
-}
-
 /** Hz with four digits, or kHz above 10 kHz. */
 export function formatHz(f: number): string {
   return f >= 1e4 ? `${formatValue(f / 1e3, 4)} kHz` : `${formatValue(f, 4)} Hz`;
 }
 
-export function beamDrawing(p: Params, f: Frame, d: Derived): BeamDrawing {
-  const bc = bcOf(p);
-  const omega = d.values.omega as readonly number[];
+export function beamDrawing(p: BeamParams, f: Frame, d: Derived<BeamDerived>): BeamDrawing {
+  const bc = p.bc;
+  const omega = d.values.omega;
   const clock = `t = ${formatDuration(f.t)} · animation ${slowdownText(beamSlowdown(p, d))} at 1×`;
-  const length = `L = ${formatValue(Number(p.L), 4)} m`;
+  const length = `L = ${formatValue(p.L, 4)} m`;
   if (p.view === 'superposition') {
     const amps = superposedAmplitudes(p);
     const s = superposition(bc, amps, omega);
@@ -45,7 +38,7 @@ export function beamDrawing(p: Params, f: Frame, d: Derived): BeamDrawing {
       : 'Superposition: set the amplitudes a₁…a₄';
     return { bc, xi, w: xi.map((x) => s.w(x, f.t)), bound: xi.map((x) => s.bound(x)), nodes: [], caption: [head, clock], length };
   }
-  const n = Number(p.mode);
+  const n = p.mode;
   const m = beamMode(bc, n);
   const xi = beamSamples(n);
   const phi = xi.map((x) => m.phi(x));
@@ -53,6 +46,6 @@ export function beamDrawing(p: Params, f: Frame, d: Derived): BeamDrawing {
   const head = `Mode ${n} · ${sub('f', n)} = ${formatHz(fn)} · ${sub('T', n)} = ${formatDuration(1 / fn)}`;
   return {
     bc, xi, w: phi.map((v) => v * f.q), bound: phi.map(Math.abs),
-    nodes: d.values.nodes as readonly number[], caption: [head, clock], length,
+    nodes: d.values.nodes, caption: [head, clock], length,
   };
 }

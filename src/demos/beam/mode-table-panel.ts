@@ -4,11 +4,12 @@
  */
 import type { PanelSpec } from '../../shell/panel.ts';
 import { formatValue } from '../../core/format.ts';
-import { h } from '../../ui/dom.ts';
+import { h } from '../../dom/html.ts';
+import type { BeamDerived, BeamParams } from './definition.ts';
 
 const ROWS = 8;
 
-export const modeTablePanel: PanelSpec = {
+export const modeTablePanel: PanelSpec<BeamParams, BeamDerived> = {
   id: 'modes',
   title: 'Natural frequencies',
   place: 'stage',
@@ -24,10 +25,10 @@ export const modeTablePanel: PanelSpec = {
     el.append(h('table', { class: 'beam-mode-table', 'data-mode-table': '' }, caption, h('thead', {}, head), body));
     return {
       update(p, d) {
-        const bl = d.values.betaL as readonly number[];
-        const w = d.values.omega as readonly number[];
-        const f = d.values.f as readonly number[];
-        const sel = Number(p.mode);
+        const bl = d.values.betaL;
+        const w = d.values.omega;
+        const f = d.values.f;
+        const sel = p.mode;
         caption.textContent = p.bc === 'free-free'
           ? 'Flexible modes; the two rigid-body modes at ω = 0 are not numbered.'
           : '';

@@ -4,9 +4,8 @@
  * any frequency. The factor is rounded to two significant digits so the label ("slowed 310×") is exact.
  */
 import type { Derived } from '../../core/demo-model.ts';
-import type { Params } from '../../core/param.ts';
 import { formatValue } from '../../core/format.ts';
-import { superposedAmplitudes } from './definition.ts';
+import { superposedAmplitudes, type BeamDerived, type BeamParams } from './definition.ts';
 
 /** Wall seconds per period of the selected mode at 1×. */
 export const WALL_PERIOD = 1.5;
@@ -31,9 +30,9 @@ export function slowdownFor(T: number, wall: number): number {
 }
 
 /** The slowdown of the page for these parameters (d: the definition's derived values). */
-export function beamSlowdown(p: Params, d: Derived): number {
-  const omega = d.values.omega as readonly number[];
-  if (p.view !== 'superposition') return slowdownFor((2 * Math.PI) / (d.values.wn as number), WALL_PERIOD);
+export function beamSlowdown(p: BeamParams, d: Derived<BeamDerived>): number {
+  const omega = d.values.omega;
+  if (p.view !== 'superposition') return slowdownFor((2 * Math.PI) / d.values.wn, WALL_PERIOD);
   const active = superposedAmplitudes(p).map((a, i) => (a !== 0 ? i : -1)).filter((i) => i >= 0);
   const lo = active.length ? active[0] : 0;
   const hi = active.length ? active[active.length - 1] : 0;
@@ -42,7 +41,7 @@ export function beamSlowdown(p: Params, d: Derived): number {
 }
 
 /** The shell's playbackRate: simulated seconds per wall second at 1×. */
-export function beamPlaybackRate(p: Params, d: Derived): number {
+export function beamPlaybackRate(p: BeamParams, d: Derived<BeamDerived>): number {
   return 1 / beamSlowdown(p, d);
 }
 

@@ -3,9 +3,10 @@
  * the overlay plot (the `rigid` parameter). The panel hides itself for the other end conditions.
  */
 import type { PanelSpec } from '../../shell/panel.ts';
-import { h, uid } from '../../ui/dom.ts';
+import { h, uid } from '../../dom/html.ts';
+import type { BeamDerived, BeamParams } from './definition.ts';
 
-export const rigidPanel: PanelSpec = {
+export const rigidPanel: PanelSpec<BeamParams, BeamDerived> = {
   id: 'rigid',
   title: 'Rigid-body modes (free–free)',
   place: 'stage',

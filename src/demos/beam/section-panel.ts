@@ -6,10 +6,10 @@
 import type { PanelSpec } from '../../shell/panel.ts';
 import { checkValue, parseNumber, type ParamDesc } from '../../core/param.ts';
 import { formatValue } from '../../core/format.ts';
-import { h, uid } from '../../ui/dom.ts';
-import { beam } from './definition.ts';
+import { h, uid } from '../../dom/html.ts';
+import { beam, type BeamDerived, type BeamParams } from './definition.ts';
 
-const desc = (key: string): ParamDesc => beam.params.find((d) => d.key === key)!;
+const desc = (key: 'A' | 'I'): ParamDesc => beam.params.find((d) => d.key === key)!;
 
 /** A (m²) and I (m⁴) of a b × h rectangle given in mm. */
 export function rectangleSection(bMm: number, hMm: number): { A: number; I: number } {
@@ -24,7 +24,7 @@ export function equivalentRectangle(A: number, I: number): { b: number; h: numbe
 
 const four = (x: number): string => String(Number(x.toPrecision(4)));
 
-export const sectionPanel: PanelSpec = {
+export const sectionPanel: PanelSpec<BeamParams, BeamDerived> = {
   id: 'section',
   title: 'Rectangular section',
   place: 'info',
@@ -67,7 +67,7 @@ export const sectionPanel: PanelSpec = {
     apply.addEventListener('click', commit);
     return {
       update(p) {
-        const r = equivalentRectangle(Number(p.A), Number(p.I));
+        const r = equivalentRectangle(p.A, p.I);
         if (document.activeElement !== b.input) b.input.value = four(r.b);
         if (document.activeElement !== d.input) d.input.value = four(r.h);
         preview();

@@ -4,34 +4,41 @@
  * slider switches to the sum; switching to the sum with every amplitude 0 starts from a₁ = 1, a₂ = 0.5.
  */
 import type { PanelSpec } from '../../shell/panel.ts';
-import type { Params } from '../../core/param.ts';
-import { h, uid } from '../../ui/dom.ts';
-import { superposedAmplitudes, SUPERPOSED_MODES } from './definition.ts';
+import { h, uid } from '../../dom/html.ts';
+import { AMP_KEYS, superposedAmplitudes, type AmplitudeKey, type BeamDerived, type BeamParams } from './definition.ts';
 import { formatHz, sub } from './drawing.ts';
 
-const STARTER: Params = { a1: 1, a2: 0.5 };
+type BeamAnimation = BeamParams['view'];
 
-export const superpositionPanel: PanelSpec = {
+const STARTER: Partial<BeamParams> = { a1: 1, a2: 0.5 };
+
+export const superpositionPanel: PanelSpec<BeamParams, BeamDerived> = {
   id: 'superposition',
   title: 'Superposition of modes',
   place: 'info',
   build(el, api) {
     const name = uid('view');
-    const radio = (value: string): HTMLInputElement => h('input', { type: 'radio', name, value, 'data-view': value });
-    const one = radio('mode');
-    const sum = radio('superposition');
-    const choose = (view: string): void => {
+    const choose = (view: BeamAnimation): void => {
       const amps = superposedAmplitudes(api.params());
       api.setParams(view === 'superposition' && amps.every((a) => a === 0) ? { view, ...STARTER } : { view });
     };
-    for (const r of [one, sum]) r.addEventListener('change', () => { if (r.checked) choose(r.value); });
-    const rows = Array.from({ length: SUPERPOSED_MODES }, (_, i) => {
-      const key = `a${i + 1}`;
+    const radio = (value: BeamAnimation): HTMLInputElement => {
+      const r = h('input', { type: 'radio', name, value, 'data-view': value });
+      r.addEventListener('change', () => { if (r.checked) choose(value); });
+      return r;
+    };
+    const one = radio('mode');
+    const sum = radio('superposition');
+    const rows = AMP_KEYS.map((key, i) => {
       const id = uid(`amp-${key}`);
       const slider = h('input', { id, type: 'range', min: -1, max: 1, step: 0.05, class: 'slider', 'data-amp': key });
       const value = h('output', { for: id, class: 'beam-amp-value' });
       const freq = h('span', { class: 'beam-amp-freq' });
-      slider.addEventListener('input', () => api.setParams({ [key]: Number(slider.value), view: 'superposition' }));
+      slider.addEventListener('input', () => {
+        const amp: Partial<Record<AmplitudeKey, number>> = {};
+        amp[key] = Number(slider.value);
+        api.setParams({ ...amp, view: 'superposition' });
+      });
       const wrap = h('div', { class: 'beam-amp' },
         h('label', { for: id, class: 'control-label' }, h('span', { class: 'symbol' }, sub('a', i + 1)), ` mode ${i + 1} `, freq),
         h('div', { class: 'control-row' }, slider, value));
@@ -51,7 +58,7 @@ export const superpositionPanel: PanelSpec = {
         one.checked = !sup;
         sum.checked = sup;
         el.classList.toggle('beam-inactive', !sup);
-        const f = d.values.f as readonly number[];
+        const f = d.values.f;
         const amps = superposedAmplitudes(p);
         rows.forEach((r, i) => {
           r.slider.value = String(amps[i]);

@@ -1,7 +1,9 @@
 /** Page text of `beam` (rendered at build time). */
 import type { DemoText } from '../../core/demo-text.ts';
+import { card } from './card.ts';
 
 export const beamText: DemoText = {
+  card,
   summary: 'Bending modes of a uniform beam for five end conditions: shapes, nodes and natural frequencies.',
   topics: ['Euler–Bernoulli beam', 'mode shapes and nodes', 'characteristic equations', 'modal superposition'],
   category: 'continuous',

@@ -5,12 +5,13 @@
  */
 import type { PanelSpec } from '../../shell/panel.ts';
 import { formatValue } from '../../core/format.ts';
-import { h } from '../../ui/dom.ts';
+import { h } from '../../dom/html.ts';
+import type { CoupledPendulumsDerived, CoupledPendulumsParams } from './definition.ts';
 
 /** Below this coupling ratio ω₂ − ω₁ is under 5 % of ω₁: many swings fit into one beat. */
 const WEAK = 0.1;
 
-export const beatsPanel: PanelSpec = {
+export const beatsPanel: PanelSpec<CoupledPendulumsParams, CoupledPendulumsDerived> = {
   id: 'beats',
   title: 'Normal modes and beats',
   place: 'info',
@@ -32,8 +33,8 @@ export const beatsPanel: PanelSpec = {
     );
     return {
       update(_p, d) {
-        const [w1, w2] = d.values.w as readonly number[];
-        const Tb = d.values.Tbeat as number | null;
+        const [w1, w2] = d.values.w;
+        const Tb = d.values.Tbeat;
         c.w1.textContent = formatValue(w1);
         c.w2.textContent = formatValue(w2);
         c.T1.textContent = formatValue((2 * Math.PI) / w1);

@@ -1,9 +1,10 @@
 import { describe, it, expect } from 'vitest';
-import { defaults, type Params } from '../../core/param.ts';
+import { defaults } from '../../core/param.ts';
 import { resolveParams } from '../../core/resolve.ts';
 import { sampleGrid } from '../../core/trajectory.ts';
-import { loadReference, seriesError } from '../reference-fixture.ts';
-import { coupledPendulums as demo } from './definition.ts';
+import { loadReference, seriesError } from '../../../tests/support/reference-fixture.ts';
+import { coupledPendulums as demo, type CoupledPendulumsParams } from './definition.ts';
+import { applyLimits } from '../../core/cross-key-limits.ts';
 
 interface Variant { variant: string; amplitude_rad: number; theta0: number[]; t: number[]; theta1: number[]; theta2: number[] }
 interface HCase {
@@ -12,13 +13,13 @@ interface HCase {
   initial_conditions: { theta0: number[] };
   t: number[];
   values: { theta1: number[]; theta2: number[] };
-  derived: Record<string, unknown>;
+  derived: { omega1_in_phase_rad_s: number; omega2_out_of_phase_rad_s: number; beat_period_2pi_over_dw_s: number };
   nonlinear: Variant[];
 }
 const cases = loadReference<{ cases: HCase[] }>('H_coupled_pendulums.json').cases;
-const base = defaults(demo.params);
+const base: CoupledPendulumsParams = defaults(demo.params);
 
-function paramsOf(c: HCase, model: string, theta0: number[], tEnd: number): Params {
+function paramsOf(c: HCase, model: CoupledPendulumsParams['model'], theta0: number[], tEnd: number): CoupledPendulumsParams {
   const { m1, m2, k, L, a, g } = c.parameters;
   return { ...base, model, m1, m2, k, L, a, g, theta10: theta0[0], theta20: theta0[1], tEnd };
 }
@@ -38,16 +39,18 @@ describe('coupled-pendulums: interface', () => {
     });
     for (const p of Object.values(byId)) expect(resolveParams(demo, Object.entries(p)).errors).toEqual([]);
     // The beats preset's spring is weak: k ≪ m g L / a² at the default masses and geometry.
-    expect(0.1).toBeLessThan(0.1 * (Number(base.m1) * Number(base.g) * Number(base.L)) / Number(base.a) ** 2);
+    expect(0.1).toBeLessThan(0.1 * (base.m1 * base.g * base.L) / base.a ** 2);
   });
 
-  it('reconcile clamps a to L with a notice, and leaves a ≤ L alone', () => {
-    const r = demo.reconcile!({ ...base, L: 4, a: 6 });
+  it('a ≤ L: clamped with a notice from a page or URL, refused by the CLI and the embed API, a ≤ L left alone', () => {
+    const r = applyLimits(demo, { ...base, L: 4, a: 6 }, 'lenient');
     expect(r.params.a).toBe(4);
     expect(r.notices).toHaveLength(1);
     expect(r.notices[0]).toMatch(/a = 6 m .*L = 4 m/);
-    const ok = demo.reconcile!({ ...base, L: 6, a: 6 });
-    expect(ok).toEqual({ params: { ...base, L: 6, a: 6 }, notices: [] });
+    const strict = applyLimits(demo, { ...base, L: 4, a: 6 }, 'strict');
+    expect(strict.errors[0]).toMatch(/^a: 6 m is more than L = 4 m/);
+    const ok = applyLimits(demo, { ...base, L: 6, a: 6 }, 'strict');
+    expect(ok).toEqual({ params: { ...base, L: 6, a: 6 }, notices: [], errors: [] });
   });
 
   it('k = 0: Tbeat is null with a note, w are both √(g/L), and the motion is finite', () => {
@@ -70,11 +73,11 @@ describe('coupled-pendulums: interface', () => {
 describe('coupled-pendulums against the reference (g = 9.8)', () => {
   it.each(cases)('$id: derived w and Tbeat', (c) => {
     const d = demo.derive(paramsOf(c, 'linear', c.initial_conditions.theta0, 80)).values;
-    const w = d.w as number[];
-    expect(Math.abs(w[0] - (c.derived.omega1_in_phase_rad_s as number)) / w[0]).toBeLessThan(1e-10);
-    expect(Math.abs(w[1] - (c.derived.omega2_out_of_phase_rad_s as number)) / w[1]).toBeLessThan(1e-10);
-    const T = c.derived.beat_period_2pi_over_dw_s as number;
-    expect(Math.abs((d.Tbeat as number) - T) / T).toBeLessThan(1e-10);
+    const w = d.w;
+    expect(Math.abs(w[0] - c.derived.omega1_in_phase_rad_s) / w[0]).toBeLessThan(1e-10);
+    expect(Math.abs(w[1] - c.derived.omega2_out_of_phase_rad_s) / w[1]).toBeLessThan(1e-10);
+    const T = c.derived.beat_period_2pi_over_dw_s;
+    expect(Math.abs(d.Tbeat! - T) / T).toBeLessThan(1e-10);
   });
 
   it.each(cases)('$id linear: θ1, θ2 to e ≤ 1e-6', (c) => {
@@ -94,7 +97,7 @@ describe('coupled-pendulums against the reference (g = 9.8)', () => {
 });
 
 describe('coupled-pendulums: energy', () => {
-  const runs: [string, Params][] = [
+  const runs: [string, Partial<CoupledPendulumsParams>][] = [
     ['linear, beats', { model: 'linear' }],
     ['linear, unequal masses, strong spring', { model: 'linear', m1: 0.5, m2: 6, k: 8, L: 4, a: 3, theta10: 0.4, theta20: -0.2 }],
     ['nonlinear, 0.5 rad, default spring', { model: 'nonlinear', theta10: 0, theta20: 0.5 }],
@@ -104,7 +107,7 @@ describe('coupled-pendulums: energy', () => {
   it.each(runs)('%s: E1 + E2 + Es conserved to 1e-8 of the largest kinetic energy', (_label, extra) => {
     const p = { ...base, ...extra };
     const { series } = sampleGrid(demo.solve(p), 0.05);
-    const m1 = Number(p.m1), m2 = Number(p.m2), L = Number(p.L);
+    const { m1, m2, L } = p;
     let kMax = 0;
     const total = series.E1.map((e1, j) => {
       kMax = Math.max(kMax, 0.5 * L * L * (m1 * series.omega1[j] ** 2 + m2 * series.omega2[j] ** 2));
@@ -116,7 +119,7 @@ describe('coupled-pendulums: energy', () => {
 
   it('beats: the energy passes from pendulum 2 to pendulum 1 by the time π/(ω2 − ω1)', () => {
     const d = demo.derive(base).values;
-    const tTransfer = (d.Tbeat as number) / 2;
+    const tTransfer = d.Tbeat! / 2;
     const traj = demo.solve({ ...base, tEnd: 100 });
     const f0 = traj.at(0), f = traj.at(tTransfer);
     expect(f0.E1).toBe(0);

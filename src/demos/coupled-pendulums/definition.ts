@@ -1,26 +1,14 @@
 /** `coupled-pendulums`: two pendulums joined by a spring, linear (the original's) or nonlinear model. */
-import type { DemoModel } from '../../core/demo-model.ts';
-import { num as n, word } from '../../core/demo-model.ts';
+import { defineDemo, type DerivedOfDemo, type ParamsOfDemo } from '../../core/demo-model.ts';
 import { num, words } from '../../core/param-builders.ts';
-import type { Params } from '../../core/param.ts';
 import { fmtNum } from '../../core/param.ts';
 import { integrate } from '../../models/integrate.ts';
 import { coupledPendulumsText } from './text.ts';
-import {
-  beatFrequency, coupledEnergies, coupledRhs, linearFrequencies, type CoupledPendulumParams, type PendulumModel,
-} from '../../models/coupled-pendulums.ts';
-
-function read(p: Params): CoupledPendulumParams & { theta10: number; theta20: number; tEnd: number } {
-  return {
-    model: word(p, 'model') as PendulumModel,
-    m1: n(p, 'm1'), m2: n(p, 'm2'), k: n(p, 'k'), L: n(p, 'L'), a: n(p, 'a'), g: n(p, 'g'),
-    theta10: n(p, 'theta10'), theta20: n(p, 'theta20'), tEnd: n(p, 'tEnd'),
-  };
-}
+import { beatFrequency, coupledEnergies, coupledRhs, linearFrequencies } from '../../models/coupled-pendulums.ts';
 
 const CHANNELS = ['theta1', 'theta2', 'omega1', 'omega2', 'E1', 'E2', 'Es'] as const;
 
-export const coupledPendulums: DemoModel = {
+export const coupledPendulums = defineDemo({
   id: 'coupled-pendulums',
   title: 'Coupled pendulums',
   kind: 'time',
@@ -31,8 +19,12 @@ export const coupledPendulums: DemoModel = {
     num('m2', 'Bob mass 2', 'm₂', 'kg', [0.1, 20], 1, '(0, 1e6]', { step: 0.1 }),
     num('k', 'Coupling stiffness', 'k', 'N/m', [0, 10], 0.1, '[0, 1e9]', { step: 0.01 }),
     num('L', 'Rod length', 'L', 'm', [1, 20], 9, '(0, 1000]', { step: 0.1 }),
-    // a ≤ L is a rule between two keys: reconcile() enforces it (the descriptor's bound is L's own maximum).
-    num('a', 'Spring attachment distance', 'a', 'm', [0.1, 20], 6, '(0, 1000]', { step: 0.1, help: 'Distance from the pivots to the spring; at most L.' }),
+    // a ≤ L is a rule between two keys (`atMost`, applied by src/core/cross-key-limits.ts: refused by the CLI and
+    // the embed API, clamped with a notice from a URL, typed entry or a change of L); the descriptor's own bound
+    // is L's maximum.
+    num('a', 'Spring attachment distance', 'a', 'm', [0.1, 20], 6, '(0, 1000]', {
+      step: 0.1, help: 'Distance from the pivots to the spring; at most L.', atMost: { key: 'L' },
+    }),
     num('theta10', 'Initial angle 1', 'θ₁(0)', 'rad', [-1, 1], 0, '[-π, π]', { step: 0.01 }),
     num('theta20', 'Initial angle 2', 'θ₂(0)', 'rad', [-1, 1], 0.1, '[-π, π]', { step: 0.01 }),
     num('g', 'Gravity', 'g', 'm/s²', [1, 25], 9.81, '(0, 1000]', { step: 0.01 }),
@@ -56,48 +48,43 @@ export const coupledPendulums: DemoModel = {
     { id: 'out-of-phase', label: 'Out of phase', description: 'Start at +0.1 and −0.1 rad: the faster normal mode when m₁ = m₂ (otherwise θ₁ : θ₂ = m₂ : −m₁ is).', params: { theta10: 0.1, theta20: -0.1 } },
     { id: 'beats', label: 'Beats', description: 'One pendulum displaced, a weak spring (k ≪ m g L/a²): the motion passes slowly back and forth between the two.', params: { theta10: 0, theta20: 0.1, k: 0.1 } },
   ],
-  reconcile(p) {
-    const L = n(p, 'L'), a = n(p, 'a');
-    if (a <= L) return { params: p, notices: [] };
-    return {
-      params: { ...p, a: L },
-      notices: [`a = ${fmtNum(a)} m is longer than the rod (L = ${fmtNum(L)} m); the spring is attached at the bobs instead (a = L). a must be in (0, L].`],
-    };
-  },
   derive(p) {
-    const q = read(p);
-    const w = linearFrequencies(q);
-    const dw = beatFrequency(q);
+    const w = linearFrequencies(p);
+    const dw = beatFrequency(p);
     const notes: string[] = [];
     let Tbeat: number | null = (2 * Math.PI) / dw;
-    if (q.k === 0) {
+    if (p.k === 0) {
       Tbeat = null;
       notes.push('There is no beat period when k = 0: without the spring the two pendulums swing independently at the same frequency.');
     } else if (!Number.isFinite(Tbeat)) {
       Tbeat = null;
       notes.push('The spring is so weak that the beat period is too long to represent.');
     }
-    if (q.model === 'nonlinear') notes.push('w and Tbeat are those of the linear (small-angle) model.');
+    if (p.model === 'nonlinear') notes.push('w and Tbeat are those of the linear (small-angle) model.');
     return { values: { w, Tbeat }, notes };
   },
   solve(p) {
-    const q = read(p);
-    const [, w2] = linearFrequencies(q);
-    const amp = Math.max(Math.abs(q.theta10), Math.abs(q.theta20)) || 1;
+    const [, w2] = linearFrequencies(p);
+    const amp = Math.max(Math.abs(p.theta10), Math.abs(p.theta20)) || 1;
     return integrate(
       {
-        rhs: coupledRhs(q),
-        y0: [q.theta10, q.theta20, 0, 0],
-        tEnd: q.tEnd,
+        rhs: coupledRhs(p),
+        y0: [p.theta10, p.theta20, 0, 0],
+        tEnd: p.tEnd,
         scale: [amp, amp, amp * w2, amp * w2],
         shortestPeriod: (2 * Math.PI) / w2,
       },
       CHANNELS,
       (_t, y, out) => {
-        const e = coupledEnergies(q, y);
+        const e = coupledEnergies(p, y);
         out[0] = y[0]; out[1] = y[1]; out[2] = y[2]; out[3] = y[3];
         out[4] = e.E1; out[5] = e.E2; out[6] = e.Es;
       },
     );
   },
-};
+});
+
+/** The typed parameters of `coupled-pendulums` (its view, scene and panel use them). */
+export type CoupledPendulumsParams = ParamsOfDemo<typeof coupledPendulums>;
+/** The typed derived values of `coupled-pendulums`. */
+export type CoupledPendulumsDerived = DerivedOfDemo<typeof coupledPendulums>;

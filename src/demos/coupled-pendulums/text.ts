@@ -1,7 +1,9 @@
 /** Page text of `coupled-pendulums` (rendered at build time). */
 import type { DemoText } from '../../core/demo-text.ts';
+import { card } from './card.ts';
 
 export const coupledPendulumsText: DemoText = {
+  card,
   summary: 'Two pendulums joined by a spring: in-phase and out-of-phase normal modes, and beats that pass the energy back and forth.',
   topics: ['coupled oscillators', 'normal modes', 'beats', 'energy exchange', 'nonlinear pendulum'],
   category: 'mdof',

@@ -1,11 +1,11 @@
 /** `coupled-pendulums`: the two pendulums and spring, θ₁ and θ₂ over time, the energies, the beats panel. */
-import type { DemoView } from '../../shell/demo-view.ts';
-import { num } from '../../core/demo-model.ts';
-import { pendulumPairScene } from '../../scene/pendulum-pair.ts';
+import './style.css';
+import { defineView } from '../../shell/demo-view.ts';
+import { pendulumPairScene } from './scene.ts';
 import { coupledPendulums } from './definition.ts';
 import { beatsPanel } from './beats-panel.ts';
 
-export const coupledPendulumsView: DemoView = {
+export const coupledPendulumsView = defineView({
   model: coupledPendulums,
   scene: pendulumPairScene({ label: 'Two pendulums hanging from a ceiling, joined by a spring between their rods' }),
   plots: [
@@ -20,5 +20,7 @@ export const coupledPendulumsView: DemoView = {
   ],
   panels: [beatsPanel],
   // Beats take minutes of simulated time: play a long run faster, so a run lasts at most about 40 s.
-  playbackRate: (p) => Math.max(1, num(p, 'tEnd') / 40),
-};
+  playbackRate: (p) => Math.max(1, p.tEnd / 40),
+});
+
+export default coupledPendulumsView;

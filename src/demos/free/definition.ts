@@ -1,17 +1,11 @@
 /** `free`: the pure definition (parameters, model binding, outputs) of the free-vibration demo. */
-import type { DemoModel } from '../../core/demo-model.ts';
-import { num as n } from '../../core/demo-model.ts';
+import { defineDemo } from '../../core/demo-model.ts';
 import { num } from '../../core/param-builders.ts';
-import type { Params } from '../../core/param.ts';
 import { integrate } from '../../models/integrate.ts';
 import { freeText } from './text.ts';
-import { dampingCoefficient, freeRhs, naturalFrequency, regimeOf, type FreeParams } from '../../models/free-vibration.ts';
+import { dampingCoefficient, freeRhs, naturalFrequency, regimeOf } from '../../models/free-vibration.ts';
 
-function read(p: Params): FreeParams & { tEnd: number } {
-  return { m: n(p, 'm'), k: n(p, 'k'), zeta: n(p, 'zeta'), x0: n(p, 'x0'), v0: n(p, 'v0'), tEnd: n(p, 'tEnd') };
-}
-
-export const free: DemoModel = {
+export const free = defineDemo({
   id: 'free',
   title: 'Free vibration',
   kind: 'time',
@@ -37,7 +31,7 @@ export const free: DemoModel = {
     { key: 'regime', label: 'Regime', symbol: '', unit: '' },
   ],
   derive(p) {
-    const q = read(p);
+    const q = p;
     const wn = naturalFrequency(q.k, q.m);
     const notes: string[] = [];
     let wd: number | null = null;
@@ -56,7 +50,7 @@ export const free: DemoModel = {
     };
   },
   solve(p) {
-    const q = read(p);
+    const q = p;
     const wn = naturalFrequency(q.k, q.m);
     const amp = Math.max(Math.abs(q.x0), Math.abs(q.v0) / wn) || 1;
     return integrate(
@@ -65,4 +59,4 @@ export const free: DemoModel = {
       (_t, y, out) => { out[0] = y[0]; out[1] = y[1]; },
     );
   },
-};
+});

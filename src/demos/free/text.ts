@@ -1,7 +1,9 @@
 /** Page text of `free` (rendered at build time). */
 import type { DemoText } from '../../core/demo-text.ts';
+import { card } from './card.ts';
 
 export const freeText: DemoText = {
+  card,
   summary: 'A mass on a spring and dashpot, released from an initial displacement and velocity.',
   topics: ['natural frequency', 'damping ratio', 'damping regimes', 'phase portrait'],
   category: 'sdof',

@@ -1,14 +1,18 @@
 /** `free`: the scene (wall, spring, dashpot, block) and plots (x(t) and the phase portrait). */
-import type { DemoView } from '../../shell/demo-view.ts';
+import type { ParamsOfDemo } from '../../core/demo-model.ts';
+import { defineView } from '../../shell/demo-view.ts';
+import { freeResponseSize, naturalFrequency } from '../../models/oscillator.ts';
 import { free } from './definition.ts';
-import { springDamperBlock } from '../../scene/spring-damper-block.ts';
+import { springDamperBlock } from '../shared/spring-damper-block-scene.ts';
 
-export const freeView: DemoView = {
+type P = ParamsOfDemo<typeof free>;
+
+export const freeView = defineView({
   model: free,
-  scene: springDamperBlock({
+  scene: springDamperBlock<P>({
     label: 'A block attached to a wall by a spring and a dashpot',
-    amplitude: (p) => Math.hypot(Number(p.x0), Number(p.v0) / Math.sqrt(Number(p.k) / Number(p.m))),
-    showDashpot: (p) => Number(p.zeta) > 0,
+    amplitude: (p) => freeResponseSize(p.x0, p.v0, naturalFrequency(p.k, p.m)),
+    showDashpot: (p) => p.zeta > 0,
   }),
   plots: [
     { kind: 'time', id: 'x', title: 'Displacement', y: { label: 'x', unit: 'm' }, series: [{ channel: 'x', label: 'x(t)' }] },
@@ -17,4 +21,6 @@ export const freeView: DemoView = {
       x: { label: 'x', unit: 'm', channel: 'x' }, y: { label: 'v', unit: 'm/s', channel: 'v' },
     },
   ],
-};
+});
+
+export default freeView;

@@ -1,19 +1,11 @@
 /** `pendulum`: the pure definition (parameters, model binding, outputs) of the nonlinear-pendulum demo. */
-import type { DemoModel } from '../../core/demo-model.ts';
-import { num as n } from '../../core/demo-model.ts';
+import { defineDemo } from '../../core/demo-model.ts';
 import { num } from '../../core/param-builders.ts';
-import type { Params } from '../../core/param.ts';
 import { integrate } from '../../models/integrate.ts';
-import {
-  linearPendulum, pendulumRegime, pendulumRhs, smallAnglePeriod, type PendulumParams,
-} from '../../models/pendulum.ts';
+import { linearPendulum, pendulumRegime, pendulumRhs, smallAnglePeriod } from '../../models/pendulum.ts';
 import { pendulumText } from './text.ts';
 
-function read(p: Params): PendulumParams & { tEnd: number } {
-  return { L: n(p, 'L'), g: n(p, 'g'), theta0: n(p, 'theta0'), omega0: n(p, 'omega0'), tEnd: n(p, 'tEnd') };
-}
-
-export const pendulum: DemoModel = {
+export const pendulum = defineDemo({
   id: 'pendulum',
   title: 'Nonlinear pendulum',
   kind: 'time',
@@ -37,14 +29,13 @@ export const pendulum: DemoModel = {
     { key: 'thetaMax', label: 'Amplitude', symbol: 'θ_max', unit: 'rad' },
   ],
   derive(p) {
-    const q = read(p);
-    const r = pendulumRegime(q);
+    const r = pendulumRegime(p);
     const notes: string[] = [];
     if (r.motion === 'rotation') {
       notes.push('The pendulum goes over the top (rotation): T is the time of one revolution, and there is no amplitude θmax.');
     } else if (r.motion === 'separatrix') {
       notes.push(
-        q.omega0 === 0
+        p.omega0 === 0
           ? 'θ0 = ±π with ω0 = 0 is the inverted equilibrium, on the separatrix: the period is infinite (T is null); the slightest disturbance, even rounding, makes it fall in the end.'
           : 'The energy is exactly that of the inverted position (the separatrix): the pendulum creeps towards the top and never arrives, so the period is infinite (T is null). In the computed motion rounding decides whether it falls back or goes over.',
       );
@@ -53,7 +44,7 @@ export const pendulum: DemoModel = {
     }
     return {
       values: {
-        T0: smallAnglePeriod(q.L, q.g),
+        T0: smallAnglePeriod(p.L, p.g),
         T: r.period,
         // The spec's two words: the separatrix never gets over the top, so it counts as libration.
         motion: r.motion === 'rotation' ? 'rotation' : 'libration',
@@ -63,25 +54,26 @@ export const pendulum: DemoModel = {
     };
   },
   solve(p) {
-    const q = read(p);
-    const r = pendulumRegime(q);
+    const r = pendulumRegime(p);
     // Scale of θ and ω: the amplitude (π when it goes over the top) and the speed at the bottom, 2k w0.
     const thetaScale = r.thetaMax ?? Math.PI;
     const omegaScale = 2 * Math.sqrt(r.k2) * r.w0;
+    // The output map runs whenever the trajectory is sampled, so it keeps its own copy of the start.
+    const start = { L: p.L, g: p.g, theta0: p.theta0, omega0: p.omega0 };
     return integrate(
       {
-        rhs: pendulumRhs(q),
-        y0: [q.theta0, q.omega0],
-        tEnd: q.tEnd,
+        rhs: pendulumRhs(p),
+        y0: [p.theta0, p.omega0],
+        tEnd: p.tEnd,
         scale: [thetaScale || 1, omegaScale || r.w0],
-        shortestPeriod: r.period === null ? smallAnglePeriod(q.L, q.g) : Math.min(r.period, smallAnglePeriod(q.L, q.g)),
+        shortestPeriod: r.period === null ? smallAnglePeriod(p.L, p.g) : Math.min(r.period, smallAnglePeriod(p.L, p.g)),
       },
       ['theta', 'thetaLinear', 'omega'],
       (t, y, out) => {
         out[0] = y[0];
-        out[1] = linearPendulum(q, t);
+        out[1] = linearPendulum(start, t);
         out[2] = y[1];
       },
     );
   },
-};
+});

@@ -1,7 +1,9 @@
 /** Page text of `pendulum` (rendered at build time). */
 import type { DemoText } from '../../core/demo-text.ts';
+import { card } from './card.ts';
 
 export const pendulumText: DemoText = {
+  card,
   summary: 'A simple pendulum at any amplitude, even over the top: the exact period against the small-angle model.',
   topics: ['nonlinear oscillation', 'small-angle approximation', 'elliptic integral', 'separatrix', 'phase portrait'],
   category: 'sdof',

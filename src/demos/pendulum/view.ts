@@ -2,17 +2,17 @@
  * `pendulum`: the pendulum (and a ghost for the small-angle model) free to go over the top; θ(t) of both models,
  * the phase portrait with the separatrix, and the period against the amplitude with the current one marked.
  */
-import type { DemoView } from '../../shell/demo-view.ts';
-import { num } from '../../core/demo-model.ts';
+import './style.css';
+import { defineView } from '../../shell/demo-view.ts';
 import { formatValue } from '../../core/format.ts';
-import { pendulumScene } from '../../scene/pendulum-scene.ts';
+import { pendulumScene } from './scene.ts';
 import { pendulumRegime, separatrixOmega, smallAnglePeriod } from '../../models/pendulum.ts';
 import { pendulum } from './definition.ts';
 import { periodCurves, separatrixCurves } from './curves.ts';
 
 const PERIOD = periodCurves();
 
-export const pendulumView: DemoView = {
+export const pendulumView = defineView({
   model: pendulum,
   scene: pendulumScene({
     label: 'A pendulum on a pivot, free to swing or to go all the way round, with a dashed ghost showing the small-angle model from the same start',
@@ -30,14 +30,14 @@ export const pendulumView: DemoView = {
       // Any libration has the period of a release from rest at its amplitude: mark (θmax, T/T0).
       markers: (_p, d) => {
         const th = d.values.thetaMax, T = d.values.T, T0 = d.values.T0;
-        if (d.values.motion !== 'libration' || typeof th !== 'number' || typeof T !== 'number' || typeof T0 !== 'number') return [];
+        if (d.values.motion !== 'libration' || th === null || T === null) return [];
         return [{ x: th, y: T / T0, label: `T/T₀ = ${formatValue(T / T0, 3)}` }];
       },
       xDomain: () => [0, Math.PI],
       // The curve stops at T/T0 ≈ 4; a release closer to the top widens the axis to keep its marker in view.
       yDomain: (p) => {
-        const L = num(p, 'L'), g = num(p, 'g');
-        const r = pendulumRegime({ L, g, theta0: num(p, 'theta0'), omega0: num(p, 'omega0') });
+        const { L, g } = p;
+        const r = pendulumRegime(p);
         const ratio = r.motion === 'libration' && r.period !== null ? r.period / smallAnglePeriod(L, g) : 0;
         return [0.9, Math.max(4.2, ratio * 1.08)];
       },
@@ -47,10 +47,12 @@ export const pendulumView: DemoView = {
       x: { label: 'θ', unit: 'rad', channel: 'theta' }, y: { label: 'ω', unit: 'rad/s', channel: 'omega' },
       // Always show the separatrix's whole "eye" (θ = ±π, ω = ±2√(g/L)), so an orbit is seen against it.
       minDomain: (p) => {
-        const top = separatrixOmega(0, num(p, 'L'), num(p, 'g'));
+        const top = separatrixOmega(0, p.L, p.g);
         return { x: [-Math.PI, Math.PI], y: [-top, top] };
       },
-      extra: (p, view) => separatrixCurves(num(p, 'L'), num(p, 'g'), view.x),
+      extra: (p, view) => separatrixCurves(p.L, p.g, view.x),
     },
   ],
-};
+});
+
+export default pendulumView;

@@ -1,10 +1,12 @@
 import { describe, it, expect } from 'vitest';
-import fs from 'node:fs';
-import path from 'node:path';
+import { loadReference } from '../../../tests/support/shared-dir.ts';
 import { pulse } from './definition.ts';
-import { defaults, type Params } from '../../core/param.ts';
+import type { ParamsOfDemo } from '../../core/demo-model.ts';
+import { defaults } from '../../core/param.ts';
 import { sampleGrid } from '../../core/trajectory.ts';
-import { PULSE_SHAPES } from '../../models/pulse-load.ts';
+import { PULSE_SHAPES, type PulseShape } from '../../models/pulse-load.ts';
+
+type PulseParams = ParamsOfDemo<typeof pulse>;
 
 interface BCase {
   id: string;
@@ -15,8 +17,8 @@ interface BCase {
   t: number[];
   values: { x_norm: number[]; F: number[] };
 }
-const ref = JSON.parse(fs.readFileSync(path.resolve(__dirname, '../../../../shared/reference/B_sdof_forced.json'), 'utf8')) as { cases: BCase[] };
-const SHAPE: Record<string, string> = { step: 'step', rect: 'rectangular', ramp: 'ramp', tri_decay: 'decaying-ramp', tri_sym: 'triangular' };
+const ref = loadReference<{ cases: BCase[] }>('B_sdof_forced.json');
+const SHAPE: Record<string, PulseShape> = { step: 'step', rect: 'rectangular', ramp: 'ramp', tri_decay: 'decaying-ramp', tri_sym: 'triangular' };
 
 function specError(ours: number[], refv: number[]): number {
   let worst = 0, peak = 0;
@@ -28,11 +30,13 @@ function specError(ours: number[], refv: number[]): number {
 }
 
 /** The reference's conventions on the spec's keys: the original's ramp and decaying ramp have F0 = td. */
-function paramsOf(c: BCase): Params {
+function paramsOf(c: BCase): PulseParams {
   const p = c.parameters;
-  const q: Params = { ...defaults(pulse.params), shape: SHAPE[c.label.split(',')[0].trim()], m: p.m, k: p.k, zeta: p.zeta, tEnd: c.time.t1 };
+  const q: PulseParams = { ...defaults(pulse.params), shape: SHAPE[c.label.split(',')[0].trim()], m: p.m, k: p.k, zeta: p.zeta, tEnd: c.time.t1 };
   if (p.td !== null) q.td = p.td;
-  q.F0 = p.F0 ?? (p.td as number);
+  const F0 = p.F0 ?? p.td;
+  if (F0 === null) throw new Error(`${c.id}: neither F0 nor td is given`);
+  q.F0 = F0;
   return q;
 }
 
@@ -46,11 +50,11 @@ describe('pulse definition against B_sdof_forced.json', () => {
       expect(g.t.length).toBe(c.t.length);
       expect(specError(g.series.u, c.values.x_norm)).toBeLessThan(1e-6);
       expect(specError(g.series.F, c.values.F)).toBeLessThan(1e-12);
-      const xs = (p.F0 as number) / (p.k as number);
+      const xs = p.F0 / p.k;
       expect(specError(g.series.x, c.values.x_norm.map((u) => u * xs))).toBeLessThan(1e-6);
 
       const d = pulse.derive(p).values;
-      const rel = (a: unknown, b: number) => Math.abs((a as number) / b - 1);
+      const rel = (a: number | null, b: number) => (a === null ? Infinity : Math.abs(a / b - 1));
       expect(rel(d.wn, c.derived.omega_n_rad_s)).toBeLessThan(1e-9);
       expect(rel(d.Tn, c.derived.T_n_s)).toBeLessThan(1e-9);
       expect(rel(d.fn, 1 / c.derived.T_n_s)).toBeLessThan(1e-9);
@@ -73,7 +77,7 @@ describe('pulse definition: parameters and odd inputs', () => {
 
   it('td beyond tEnd, ζ = 0 and ζ = 1 exactly, large ζ: finite output, sensible notes', () => {
     for (const shape of PULSE_SHAPES) {
-      const odd: Params[] = [{ td: 50, tEnd: 5 }, { zeta: 0 }, { zeta: 1 }, { zeta: 100 }, { td: 1000, tEnd: 1 }, { td: 0.001 }];
+      const odd: Partial<PulseParams>[] = [{ td: 50, tEnd: 5 }, { zeta: 0 }, { zeta: 1 }, { zeta: 100 }, { td: 1000, tEnd: 1 }, { td: 0.001 }];
       for (const over of odd) {
         const p = { ...defaults(pulse.params), shape, ...over };
         const d = pulse.derive(p);

@@ -1,33 +1,15 @@
 /** `pulse`: the pure definition (parameters, model binding, outputs) of the load-pulse demo. */
-import type { DemoModel } from '../../core/demo-model.ts';
-import { num as n, word } from '../../core/demo-model.ts';
+import { defineDemo } from '../../core/demo-model.ts';
 import { num, words } from '../../core/param-builders.ts';
-import type { Params } from '../../core/param.ts';
 import { integrate } from '../../models/integrate.ts';
+import { dampingCoefficient, naturalFrequency } from '../../models/oscillator.ts';
 import {
-  PULSE_SHAPES, PULSE_SHAPE_LABELS, loadBreakpoints, loadSegments, segmentLoad, type PulseShape,
+  PULSE_SHAPES, PULSE_SHAPE_LABELS, loadBreakpoints, loadSegments, segmentLoad,
 } from '../../models/pulse-load.ts';
 import { pulsePeak } from '../../models/pulse-peak.ts';
 import { pulseText } from './text.ts';
 
-interface PulseInputs {
-  shape: PulseShape;
-  m: number;
-  k: number;
-  zeta: number;
-  F0: number;
-  td: number;
-  tEnd: number;
-}
-
-function read(p: Params): PulseInputs {
-  return {
-    shape: word(p, 'shape') as PulseShape,
-    m: n(p, 'm'), k: n(p, 'k'), zeta: n(p, 'zeta'), F0: n(p, 'F0'), td: n(p, 'td'), tEnd: n(p, 'tEnd'),
-  };
-}
-
-export const pulse: DemoModel = {
+export const pulse = defineDemo({
   id: 'pulse',
   title: 'Response to a load pulse',
   kind: 'time',
@@ -54,29 +36,27 @@ export const pulse: DemoModel = {
     { key: 'uMax', label: 'Peak of |u| (dynamic load factor)', symbol: 'u_max', unit: '' },
   ],
   derive(p) {
-    const q = read(p);
-    const wn = Math.sqrt(q.k / q.m);
+    const wn = naturalFrequency(p.k, p.m);
     const Tn = (2 * Math.PI) / wn;
     const notes: string[] = [];
-    const peak = pulsePeak(q.shape, wn, q.zeta, q.td);
+    const peak = pulsePeak(p.shape, wn, p.zeta, p.td);
     if (!peak.exact) notes.push('The load lasts so many oscillations that the peak search stopped early: uMax is the largest peak found, a lower bound.');
-    let tdOverTn: number | null = q.td / Tn;
-    if (q.shape === 'step') {
+    let tdOverTn: number | null = p.td / Tn;
+    if (p.shape === 'step') {
       tdOverTn = null;
       notes.push('A step load has no duration: td does not apply, so td/Tn is null.');
     }
     return { values: { wn, fn: wn / (2 * Math.PI), Tn, tdOverTn, uMax: peak.uMax }, notes };
   },
   solve(p) {
-    const q = read(p);
-    const wn = Math.sqrt(q.k / q.m);
-    const c = 2 * q.zeta * Math.sqrt(q.k * q.m);
-    const segs = loadSegments(q.shape, q.td);
-    const xs = q.F0 / q.k; // static deflection under F0: u = x / xs
+    const wn = naturalFrequency(p.k, p.m);
+    const c = dampingCoefficient(p.zeta, p.k, p.m);
+    const segs = loadSegments(p.shape, p.td);
+    const xs = p.F0 / p.k; // static deflection under F0: u = x / xs
     // The tolerance follows the motion's true size, uMax·xs (exact, from the closed form): a very short pulse moves
     // the block far less than xs, and an absolute tolerance of 1e-12·xs would then swamp it.
-    const size = Math.min(Math.max(pulsePeak(q.shape, wn, q.zeta, q.td).uMax, 1e-30), 1) * xs;
-    const { m, k, F0 } = q;
+    const size = Math.min(Math.max(pulsePeak(p.shape, wn, p.zeta, p.td).uMax, 1e-30), 1) * xs;
+    const { m, k, F0 } = p;
     return integrate(
       {
         // Each step uses its own segment's load formula, so steps ending on a corner integrate it exactly.
@@ -85,9 +65,9 @@ export const pulse: DemoModel = {
           d[1] = (F0 * segmentLoad(segs[seg], t) - c * y[1] - k * y[0]) / m;
         },
         y0: [0, 0],
-        tEnd: q.tEnd,
+        tEnd: p.tEnd,
         scale: [size, size * wn],
-        breakpoints: loadBreakpoints(q.shape, q.td),
+        breakpoints: loadBreakpoints(p.shape, p.td),
         shortestPeriod: (2 * Math.PI) / wn,
       },
       ['F', 'x', 'u'],
@@ -98,4 +78,4 @@ export const pulse: DemoModel = {
       },
     );
   },
-};
+});

@@ -1,7 +1,9 @@
 /** Page text of `pulse` (rendered at build time). */
 import type { DemoText } from '../../core/demo-text.ts';
+import { card } from './card.ts';
 
 export const pulseText: DemoText = {
+  card,
   summary: 'A mass–spring–dashpot hit by a load pulse: the response, and the shock spectrum of six pulse shapes.',
   topics: ['Duhamel\'s integral', 'dynamic load factor', 'shock (response) spectrum', 'impulse'],
   category: 'sdof',

@@ -2,33 +2,35 @@
  * `pulse`: the block pushed by a load pulse (the arrow follows F(t)), F(t) and u(t) with the static line u = 1,
  * and the shock spectrum of the chosen shape with the current td/Tn marked.
  */
-import type { DemoView } from '../../shell/demo-view.ts';
+import './style.css';
+import type { ParamsOfDemo } from '../../core/demo-model.ts';
+import { defineView } from '../../shell/demo-view.ts';
 import type { Curve } from '../../plots/plot-types.ts';
 import { FAINT } from '../../plots/series-style.ts';
-import { num, word } from '../../core/demo-model.ts';
 import { formatValue } from '../../core/format.ts';
-import { springDamperBlock } from '../../scene/spring-damper-block.ts';
-import type { PulseShape } from '../../models/pulse-load.ts';
+import { springDamperBlock } from '../shared/spring-damper-block-scene.ts';
 import { pulse } from './definition.ts';
 import { spectrumCurve, spectrumRange } from './spectrum.ts';
 
-const ratioOf = (v: unknown): number | null => (typeof v === 'number' && Number.isFinite(v) ? v : null);
+type P = ParamsOfDemo<typeof pulse>;
 
-export const pulseView: DemoView = {
+const ratioOf = (v: number | null): number | null => (v !== null && Number.isFinite(v) ? v : null);
+
+export const pulseView = defineView({
   model: pulse,
-  scene: springDamperBlock({
+  scene: springDamperBlock<P>({
     label: 'A block tied to a wall by a spring and a dashpot, pushed away from the wall by a load F(t)',
     // From rest, none of the six loads drives |u| above 2 (the step's overshoot), so 2 F0/k fits every shape
     // with one gain: switching shapes does not rescale the drawing.
-    amplitude: (p) => (2 * num(p, 'F0')) / num(p, 'k'),
-    force: { channel: 'F', max: (p) => num(p, 'F0') },
-    showDashpot: (p) => num(p, 'zeta') > 0,
+    amplitude: (p) => (2 * p.F0) / p.k,
+    force: { channel: 'F', max: (p) => p.F0 },
+    showDashpot: (p) => p.zeta > 0,
   }),
   plots: [
     {
       kind: 'time', id: 'F', title: 'Load', y: { label: 'F', unit: 'N' },
       series: [{ channel: 'F', label: 'F(t)' }],
-      refLines: (p) => [{ y: 0, label: '' }, { y: num(p, 'F0'), label: 'F₀' }],
+      refLines: (p) => [{ y: 0, label: '' }, { y: p.F0, label: 'F₀' }],
     },
     {
       kind: 'time', id: 'u', title: 'Normalized response', y: { label: 'u = x/(F₀/k)', unit: '' },
@@ -40,8 +42,7 @@ export const pulseView: DemoView = {
       x: { label: 'Pulse duration / natural period, td/Tn', unit: '', scale: 'log' },
       y: { label: 'Peak |u|', unit: '' },
       curves: (p, d) => {
-        const shape = word(p, 'shape') as PulseShape;
-        const zeta = num(p, 'zeta');
+        const { shape, zeta } = p;
         const range = spectrumRange(ratioOf(d.values.tdOverTn));
         const cur = spectrumCurve(shape, zeta, range);
         const curves: Curve[] = [{ x: cur.ratios, y: cur.peaks, label: `ζ = ${formatValue(zeta, 3)}`, style: 0 }];
@@ -60,4 +61,6 @@ export const pulseView: DemoView = {
       yDomain: () => [0, 2.1],
     },
   ],
-};
+});
+
+export default pulseView;

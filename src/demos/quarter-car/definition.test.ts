@@ -1,20 +1,33 @@
 import { describe, it, expect } from 'vitest';
 import { readFileSync } from 'node:fs';
-import path from 'node:path';
 import { quarterCar } from './definition.ts';
-import { defaults, type Params } from '../../core/param.ts';
+import type { QuarterCarDemoParams } from './params.ts';
+import { defaults } from '../../core/param.ts';
 import { resolveParams } from '../../core/resolve.ts';
 import { sampleGrid } from '../../core/trajectory.ts';
 import { runSim } from '../../cli/sim.ts';
 import { firstLiftoff, quarterCarFrequencies, rmsOf, rmsOfSeries, staticTireDeflection } from '../../models/quarter-car.ts';
+import { loadReference, sharedPath } from '../../../tests/support/shared-dir.ts';
 
-const shared = path.resolve(__dirname, '../../../../shared');
-const ref = JSON.parse(readFileSync(path.join(shared, 'reference/I_quarter_car.json'), 'utf8'));
-const spec = readFileSync(path.join(shared, 'spec/demos.md'), 'utf8');
+/** Reference I: the spec's quarter car (m1 body, m2 wheel, k1 suspension, k2 tire, b damper) on a sine road. */
+interface QuarterCarReference {
+  undamped_natural_frequencies: { omega_rad_s: number }[];
+  cases: {
+    id: string;
+    label: string;
+    parameters: { m1: number; m2: number; k1: number; k2: number; b: number; Z: number; Omega_rad_s: number };
+    time: { t1: number };
+    t: number[];
+    values: Record<string, number[]>;
+  }[];
+}
+
+const ref = loadReference<QuarterCarReference>('I_quarter_car.json');
+const spec = readFileSync(sharedPath('spec', 'demos.md'), 'utf8');
 const section = spec.slice(spec.indexOf('## quarter-car'), spec.indexOf('## absorber'));
 const rows = section.split('\n').filter((l) => /^\| `?\w/.test(l) && !l.startsWith('| key')).map((l) => l.split('|').slice(1, -1).map((c) => c.trim()));
 const p0 = defaults(quarterCar.params);
-const withP = (q: Params): Params => ({ ...p0, ...q });
+const withP = (q: Partial<QuarterCarDemoParams>): QuarterCarDemoParams => ({ ...p0, ...q });
 
 function cli(args: string[]): { code: number; out: string; err: string } {
   let out = '', err = '';
@@ -50,13 +63,13 @@ describe('quarter-car definition against the spec', () => {
     expect(quarterCar.channels.map((c) => c.key)).toEqual(ch);
     expect(quarterCar.derived.map((d) => d.key)).toEqual(['w', 'frf']);
     const v = quarterCar.derive(p0).values;
-    const frf = v.frf as { Omega: number[]; Y: number[]; X: number[] };
+    const frf = v.frf;
     expect(Object.keys(frf)).toEqual(['Omega', 'Y', 'X']);
     expect(frf.Omega.length).toBe(200);
     expect(frf.Omega[0]).toBeCloseTo(0.1, 14);
     expect(frf.Omega[199]).toBeCloseTo(200, 11);
-    ref.undamped_natural_frequencies.forEach((m: { omega_rad_s: number }, i: number) =>
-      expect(Math.abs((v.w as number[])[i] / m.omega_rad_s - 1)).toBeLessThan(1e-9));
+    ref.undamped_natural_frequencies.forEach((m, i) =>
+      expect(Math.abs(v.w[i] / m.omega_rad_s - 1)).toBeLessThan(1e-9));
   });
 });
 
@@ -67,10 +80,10 @@ describe('quarter-car time histories (reference I, Z = 1 m sine road)', () => {
       const traj = quarterCar.solve(withP({ mBody: P.m1, mWheel: P.m2, kSusp: P.k1, kTire: P.k2, cSusp: P.b, road: 'sine', Z: P.Z, Omega: P.Omega_rad_s, tEnd: c.time.t1 }));
       expect(traj.truncated).toBe(false);
       for (const [ours, theirs] of [['body', 'y'], ['wheel', 'x'], ['bodyAcc', 'y_ddot']]) {
-        const r: number[] = c.values[theirs];
+        const r = c.values[theirs];
         const peak = Math.max(...r.map(Math.abs));
         let worst = 0;
-        c.t.forEach((t: number, i: number) => { worst = Math.max(worst, Math.abs(traj.at(t)[ours] - r[i])); });
+        c.t.forEach((t, i) => { worst = Math.max(worst, Math.abs(traj.at(t)[ours] - r[i])); });
         expect(worst / peak).toBeLessThan(1e-6);
       }
       const f = traj.at(7.3);
@@ -83,9 +96,9 @@ describe('quarter-car time histories (reference I, Z = 1 m sine road)', () => {
 
 describe('quarter-car roads and odd inputs', () => {
   it('every road type, class and preset gives finite output that moves', () => {
-    const cases: Params[] = [
-      ...['sine', 'bump', 'step', 'random'].map((road) => withP({ road })),
-      ...['A', 'E'].map((roadClass) => withP({ road: 'random', roadClass, seed: 2 ** 31 })),
+    const cases: QuarterCarDemoParams[] = [
+      ...(['sine', 'bump', 'step', 'random'] as const).map((road) => withP({ road })),
+      ...(['A', 'E'] as const).map((roadClass) => withP({ road: 'random', roadClass, seed: 2 ** 31 })),
       ...(quarterCar.presets ?? []).map((pr) => withP({ ...pr.params, road: 'bump' })),
     ];
     for (const p of cases) {
@@ -123,7 +136,7 @@ describe('quarter-car roads and odd inputs', () => {
     const P = ref.cases[0].parameters;
     expect(by.original).toMatchObject({ mBody: P.m1, mWheel: P.m2, kSusp: P.k1, kTire: P.k2, cSusp: P.b, road: 'sine', Z: 1 });
     for (const id of ['sedan', 'sports']) {
-      const q = by[id] as Record<string, number>;
+      const q = withP(by[id]);
       const [wb, wh] = quarterCarFrequencies({ mBody: q.mBody, mWheel: q.mWheel, kSusp: q.kSusp, kTire: q.kTire, cSusp: q.cSusp });
       expect(wb / (2 * Math.PI)).toBeGreaterThan(0.9);
       expect(wb / (2 * Math.PI)).toBeLessThan(2);

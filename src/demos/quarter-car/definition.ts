@@ -1,64 +1,16 @@
 /** `quarter-car`: the pure definition (parameters, model binding, outputs) of the quarter-car suspension demo. */
-import type { DemoModel, Preset } from '../../core/demo-model.ts';
-import { num as n, word } from '../../core/demo-model.ts';
+import { defineDemo } from '../../core/demo-model.ts';
 import { num, words } from '../../core/param-builders.ts';
-import type { Params } from '../../core/param.ts';
 import { integrate } from '../../models/integrate.ts';
-import { isRoadClass, ROAD_CLASSES, type RoadClass } from '../../models/iso8608.ts';
+import { ROAD_CLASSES } from '../../models/iso8608.ts';
 import {
-  bodyAcceleration, frfOmegaGrid, quarterCarFrequencies, quarterCarFrf, quarterCarRhs, roadTransfer,
-  staticTireDeflection, type QuarterCarParams,
+  bodyAcceleration, frfOmegaGrid, motionSize, quarterCarFrequencies, quarterCarFrf, quarterCarRhs, roadTransfer,
+  staticTireDeflection,
 } from '../../models/quarter-car.ts';
-import { makeRoad, ROAD_KINDS, type RoadKind, type RoadParams } from '../../models/road-profile.ts';
+import { makeRoad, ROAD_KINDS } from '../../models/road-profile.ts';
 import { quarterCarText } from './text.ts';
 
-type Read = QuarterCarParams & RoadParams & { tEnd: number };
-
-function read(p: Params): Read {
-  const road = word(p, 'road');
-  const roadClass = word(p, 'roadClass');
-  if (!(ROAD_KINDS as readonly string[]).includes(road)) throw new TypeError(`road ${road} is not a road kind`);
-  if (!isRoadClass(roadClass)) throw new TypeError(`roadClass ${roadClass} is not an ISO 8608 class`);
-  return {
-    mBody: n(p, 'mBody'), mWheel: n(p, 'mWheel'), kSusp: n(p, 'kSusp'), kTire: n(p, 'kTire'), cSusp: n(p, 'cSusp'),
-    road: road as RoadKind, Z: n(p, 'Z'), Omega: n(p, 'Omega'), speed: n(p, 'speed'), bumpLength: n(p, 'bumpLength'),
-    roadClass: roadClass as RoadClass, seed: n(p, 'seed'), tEnd: n(p, 'tEnd'),
-  };
-}
-
-// Presets are merged into the current parameters (the shell applies { ...current, ...preset }): the cars
-// change only the vehicle, so the chosen road stays.
-const presets: readonly Preset[] = [
-  {
-    id: 'original',
-    label: 'Original',
-    description: 'The original demonstration\'s car (2000 kg body, 250 kg wheel, 80 kN/m, 800 kN/m, 10 kN·s/m) on its 1 m sine road. '
-      + 'Its default Ω = 0 showed nothing moving, so Ω = 3 rad/s here.',
-    params: { mBody: 2000, mWheel: 250, kSusp: 8e4, kTire: 8e5, cSusp: 1e4, road: 'sine', Z: 1, Omega: 3 },
-  },
-  {
-    // One corner of a ~1600 kg mid-size sedan. Gillespie, "Fundamentals of Vehicle Dynamics" (SAE 1992), ch. 5:
-    // ride (body bounce) frequency near 1–1.5 Hz, wheel hop 10–12 Hz, suspension damping ratio 0.2–0.4,
-    // unsprung mass about 10 % of the sprung mass, tire stiffness about 10 × the suspension rate.
-    // Here: body √(kSusp/mBody) = 7.1 rad/s = 1.1 Hz, wheel hop 11.8 Hz, ζ = cSusp/(2√(kSusp·mBody)) = 0.30.
-    id: 'sedan',
-    label: 'Sedan',
-    description: 'One corner of a mid-size sedan: 400 kg body, 40 kg wheel, 20 kN/m spring, 200 kN/m tire, 1.7 kN·s/m damper '
-      + '(body 1.1 Hz, wheel hop 11.8 Hz, 30 % damping).',
-    params: { mBody: 400, mWheel: 40, kSusp: 2e4, kTire: 2e5, cSusp: 1700 },
-  },
-  {
-    // A stiffer, lighter sports car corner (same source): ride frequency 1.5–2 Hz and more damping.
-    // Here: body √(35000/300) = 10.8 rad/s = 1.7 Hz, wheel hop 12.9 Hz, ζ = 2600/(2√(35000·300)) = 0.40.
-    id: 'sports',
-    label: 'Sports car',
-    description: 'One corner of a sports car: 300 kg body, 40 kg wheel, 35 kN/m spring, 230 kN/m tire, 2.6 kN·s/m damper '
-      + '(body 1.7 Hz, wheel hop 12.9 Hz, 40 % damping).',
-    params: { mBody: 300, mWheel: 40, kSusp: 3.5e4, kTire: 2.3e5, cSusp: 2600 },
-  },
-];
-
-export const quarterCar: DemoModel = {
+export const quarterCar = defineDemo({
   id: 'quarter-car',
   title: 'Quarter-car suspension',
   kind: 'time',
@@ -91,13 +43,42 @@ export const quarterCar: DemoModel = {
     { key: 'w', label: 'Undamped natural frequencies (body, wheel hop)', symbol: 'ω', unit: 'rad/s' },
     { key: 'frf', label: 'Frequency response to the road', symbol: '|Y/U|, |X/U|', unit: '', show: 'data' },
   ],
-  presets,
-  derive(p) {
-    const q = read(p);
+  // Presets are merged into the current parameters (the shell applies { ...current, ...preset }): the cars
+  // change only the vehicle, so the chosen road stays.
+  presets: [
+    {
+      id: 'original',
+      label: 'Original',
+      description: 'The original demonstration\'s car (2000 kg body, 250 kg wheel, 80 kN/m, 800 kN/m, 10 kN·s/m) on its 1 m sine road. '
+        + 'Its default Ω = 0 showed nothing moving, so Ω = 3 rad/s here.',
+      params: { mBody: 2000, mWheel: 250, kSusp: 8e4, kTire: 8e5, cSusp: 1e4, road: 'sine', Z: 1, Omega: 3 },
+    },
+    {
+      // One corner of a ~1600 kg mid-size sedan. Gillespie, "Fundamentals of Vehicle Dynamics" (SAE 1992), ch. 5:
+      // ride (body bounce) frequency near 1–1.5 Hz, wheel hop 10–12 Hz, suspension damping ratio 0.2–0.4,
+      // unsprung mass about 10 % of the sprung mass, tire stiffness about 10 × the suspension rate.
+      // Here: body √(kSusp/mBody) = 7.1 rad/s = 1.1 Hz, wheel hop 11.8 Hz, ζ = cSusp/(2√(kSusp·mBody)) = 0.30.
+      id: 'sedan',
+      label: 'Sedan',
+      description: 'One corner of a mid-size sedan: 400 kg body, 40 kg wheel, 20 kN/m spring, 200 kN/m tire, 1.7 kN·s/m damper '
+        + '(body 1.1 Hz, wheel hop 11.8 Hz, 30 % damping).',
+      params: { mBody: 400, mWheel: 40, kSusp: 2e4, kTire: 2e5, cSusp: 1700 },
+    },
+    {
+      // A stiffer, lighter sports car corner (same source): ride frequency 1.5–2 Hz and more damping.
+      // Here: body √(35000/300) = 10.8 rad/s = 1.7 Hz, wheel hop 12.9 Hz, ζ = 2600/(2√(35000·300)) = 0.40.
+      id: 'sports',
+      label: 'Sports car',
+      description: 'One corner of a sports car: 300 kg body, 40 kg wheel, 35 kN/m spring, 230 kN/m tire, 2.6 kN·s/m damper '
+        + '(body 1.7 Hz, wheel hop 12.9 Hz, 40 % damping).',
+      params: { mBody: 300, mWheel: 40, kSusp: 3.5e4, kTire: 2.3e5, cSusp: 2600 },
+    },
+  ],
+  derive(q) {
     const notes: string[] = [];
     const frf = quarterCarFrf(q, frfOmegaGrid());
-    if (frf.Y.some((v) => !Number.isFinite(v))) {
-      notes.push('With no suspension damping the frequency response is unbounded at a natural frequency on the grid (shown as null).');
+    if (frf.Y.includes(null)) {
+      notes.push('With no suspension damping a natural frequency lies on the grid: there is no steady response there (null).');
     }
     if (q.road === 'random') notes.push(`The random road's roughness is set by its ISO 8608 class (${q.roadClass}); Z is not used.`);
     if (q.road === 'sine' && q.Omega > 0 && q.Z > 0) {
@@ -110,17 +91,19 @@ export const quarterCar: DemoModel = {
     }
     return { values: { w: quarterCarFrequencies(q), frf }, notes };
   },
-  solve(p) {
-    const q = read(p);
+  solve(q) {
     const road = makeRoad(q, q.tEnd);
     const [, wHop] = quarterCarFrequencies(q);
-    const bps = road.breakpoints.filter((b) => b > 0 && b < q.tEnd);
-    const A = road.amplitude > 0 ? road.amplitude : 1;
+    // A bump or kerb: the car rests until it, then is integrated in the time since it (see TimeSystem.startsAt).
+    const start = road.since?.start ?? 0;
+    const local = road.since?.height ?? road.height;
+    const bps = (road.since?.breakpoints ?? road.breakpoints).filter((b) => b > 0 && b < q.tEnd - start);
+    const A = motionSize(road, wHop);
     const fastest = Math.max(wHop, road.kind === 'bump' || road.kind === 'step' ? 0 : road.rate);
     const u = road.height;
     return integrate(
-      { rhs: quarterCarRhs(q, u), y0: [0, 0, 0, 0], tEnd: q.tEnd, scale: [A, A, A * wHop, A * wHop], breakpoints: bps,
-        shortestPeriod: (2 * Math.PI) / fastest },
+      { rhs: quarterCarRhs(q, local), y0: [0, 0, 0, 0], tEnd: q.tEnd, startsAt: start, scale: [A, A, A * wHop, A * wHop],
+        breakpoints: bps, shortestPeriod: (2 * Math.PI) / fastest },
       ['body', 'wheel', 'road', 'bodyAcc', 'suspTravel', 'tireDefl'],
       (t, y, out) => {
         const ut = u(t);
@@ -130,4 +113,4 @@ export const quarterCar: DemoModel = {
       },
     );
   },
-};
+});

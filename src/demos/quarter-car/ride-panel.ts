@@ -4,13 +4,12 @@
  * (rmsOf), the tire's static deflection, and the first time a real wheel would leave the road (firstLiftoff:
  * the tire stretched past its static deflection), with a button that shows that moment.
  */
-import type { Params } from '../../core/param.ts';
 import type { PanelSpec } from '../../shell/panel.ts';
 import { formatValue } from '../../core/format.ts';
 import { firstLiftoff, quarterCarFrequencies, rmsOf, staticTireDeflection } from '../../models/quarter-car.ts';
 import { makeRoad } from '../../models/road-profile.ts';
-import { h } from '../../ui/dom.ts';
-import { carOf, roadOf } from './params.ts';
+import { h } from '../../dom/html.ts';
+import type { QuarterCarDemoParams, QuarterCarDerived } from './params.ts';
 // window.vibrationLab (the page's handle) is declared by the shell's page entry.
 import type {} from '../../shell/start-demo.ts';
 
@@ -18,9 +17,9 @@ import type {} from '../../shell/start-demo.ts';
 const PER_PERIOD = 16, MIN_SAMPLES = 20000, MAX_SAMPLES = 100000;
 
 /** The scan's sample count: enough for the wheel hop and the road's fastest content over the run. */
-export function scanSamples(p: Params, tSpan: number): number {
-  const [, wHop] = quarterCarFrequencies(carOf(p));
-  const road = makeRoad(roadOf(p));
+export function scanSamples(p: QuarterCarDemoParams, tSpan: number): number {
+  const [, wHop] = quarterCarFrequencies(p);
+  const road = makeRoad(p);
   const fastest = Math.max(wHop, Number.isFinite(road.rate) ? road.rate : 0);
   const n = Math.ceil((PER_PERIOD * tSpan * fastest) / (2 * Math.PI));
   return Math.min(MAX_SAMPLES, Math.max(MIN_SAMPLES, n + (n % 2)));
@@ -43,7 +42,7 @@ function mm(m: number): string {
   return `${formatValue(m * 1000, 3)} mm`;
 }
 
-export const ridePanel: PanelSpec = {
+export const ridePanel: PanelSpec<QuarterCarDemoParams, QuarterCarDerived> = {
   id: 'ride',
   title: 'Comfort and road holding',
   place: 'info',
@@ -68,8 +67,7 @@ export const ridePanel: PanelSpec = {
     );
     return {
       update(p, _d, traj) {
-        const car = carOf(p);
-        const limit = staticTireDeflection(car);
+        const limit = staticTireDeflection(p);
         const n = scanSamples(p, traj.tReached - traj.t0);
         const acc = rmsOf(traj, 'bodyAcc', n);
         const tire = rmsOf(traj, 'tireDefl', n);

@@ -1,9 +1,11 @@
 /** Page text of `quarter-car` (rendered at build time). */
 import type { DemoText } from '../../core/demo-text.ts';
+import { card } from './card.ts';
 
 const CAR = { mBody: 2000, mWheel: 250, kSusp: 8e4, kTire: 8e5, cSusp: 1e4 };
 
 export const quarterCarText: DemoText = {
+  card,
   summary: 'One corner of a car on a sine, bump, kerb or random ISO 8608 road: body bounce and wheel hop, ride comfort against road holding.',
   topics: ['two degrees of freedom', 'base excitation', 'frequency response', 'ride comfort', 'road holding', 'ISO 8608 roads'],
   category: 'applications',

@@ -1,5 +1,6 @@
 /** `three-dof`: three masses, springs and dashpots in a chain (the shared chain definition with n = 3). */
-import { chainDemo } from '../chain-definition.ts';
+import { defineDemo } from '../../core/demo-model.ts';
+import { chainDefinition } from '../shared/dof-chain-definition.ts';
 import { threeDofText } from './text.ts';
 
-export const threeDof = chainDemo(3, 'three-dof', 'Three masses in a chain', threeDofText);
+export const threeDof = defineDemo(chainDefinition({ masses: [1, 2, 3], id: 'three-dof', title: 'Three masses in a chain', text: threeDofText }));

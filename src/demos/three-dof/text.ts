@@ -1,8 +1,10 @@
 /** Page text of `three-dof` (rendered at build time). */
 import type { DemoText } from '../../core/demo-text.ts';
-import { chainAbout } from '../chain-text.ts';
+import { card } from './card.ts';
+import { chainAbout } from '../shared/dof-chain-text.ts';
 
 export const threeDofText: DemoText = {
+  card,
   summary: 'Three blocks in a chain from a wall: three natural frequencies and mode shapes, and how any motion is a mix of them.',
   topics: ['three degrees of freedom', 'natural frequencies', 'mode shapes', 'modal superposition'],
   category: 'mdof',

@@ -1,5 +1,6 @@
 /** `two-dof`: two masses, springs and dashpots in a chain (the shared chain definition with n = 2). */
-import { chainDemo } from '../chain-definition.ts';
+import { defineDemo } from '../../core/demo-model.ts';
+import { chainDefinition } from '../shared/dof-chain-definition.ts';
 import { twoDofText } from './text.ts';
 
-export const twoDof = chainDemo(2, 'two-dof', 'Two masses in a chain', twoDofText);
+export const twoDof = defineDemo(chainDefinition({ masses: [1, 2], id: 'two-dof', title: 'Two masses in a chain', text: twoDofText }));

@@ -1,8 +1,10 @@
 /** Page text of `two-dof` (rendered at build time). */
 import type { DemoText } from '../../core/demo-text.ts';
-import { chainAbout } from '../chain-text.ts';
+import { card } from './card.ts';
+import { chainAbout } from '../shared/dof-chain-text.ts';
 
 export const twoDofText: DemoText = {
+  card,
   summary: 'Two blocks joined to a wall and to each other by springs and dashpots: two natural frequencies, two mode shapes.',
   topics: ['two degrees of freedom', 'natural frequencies', 'mode shapes', 'modal superposition', 'damping'],
   category: 'mdof',

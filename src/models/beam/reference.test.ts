@@ -4,12 +4,11 @@
  */
 import { describe, it, expect } from 'vitest';
 import fs from 'node:fs';
-import path from 'node:path';
-import { fileURLToPath } from 'node:url';
 import { betaL, type BeamBc } from './end-conditions.ts';
 import { beamMode } from './mode-shape.ts';
 import { beamOmega } from './frequencies.ts';
 import { interiorNodes } from './nodes.ts';
+import { sharedPath } from '../../../tests/support/shared-dir.ts';
 
 interface RefCase {
   id: string;
@@ -26,9 +25,7 @@ interface RefCase {
   natural_frequencies_demo_data: { E: number; I: number; A: number; rho: number; L: number; omega_n_rad_s: number[]; f_n_Hz: number[] };
 }
 
-// src/models/beam → the repo root is three levels up; the shared folder sits beside the repo.
-const here = path.dirname(fileURLToPath(import.meta.url));
-const file = path.resolve(here, '../../../../shared/reference/E_beam_modes.json');
+const file = sharedPath('reference', 'E_beam_modes.json');
 const cases = (JSON.parse(fs.readFileSync(file, 'utf8')) as { cases: RefCase[] }).cases;
 
 const rel = (a: number, b: number): number => Math.abs(a - b) / Math.abs(b);

@@ -1,0 +1,2 @@
+/** The gallery card's line drawing of this demo (inner SVG of a 120×80 box; classes cd-wall, cd-line, cd-mass, cd-accent, cd-faint). */
+export const card = `<path d="M6 20 v40" class="cd-wall"/><path d="M6 40 h6 l3 -6 l6 12 l6 -12 l3 6 h4" class="cd-line"/><rect x="34" y="24" width="30" height="32" rx="3" class="cd-mass"/><path d="M64 40 h4 l3 -6 l6 12 l6 -12 l3 6 h4" class="cd-accent"/><rect x="90" y="32" width="16" height="16" rx="2" class="cd-mass"/>`;

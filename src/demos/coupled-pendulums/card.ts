@@ -1,0 +1,2 @@
+/** The gallery card's line drawing of this demo (inner SVG of a 120×80 box; classes cd-wall, cd-line, cd-mass, cd-accent, cd-faint). */
+export const card = `<path d="M20 10 h80" class="cd-wall"/><path d="M40 10 L34 58 M80 10 L86 58" class="cd-line"/><circle cx="34" cy="60" r="7" class="cd-mass"/><circle cx="86" cy="60" r="7" class="cd-mass"/><path d="M37 36 l6 -3 l6 6 l6 -6 l6 6 l6 -6 l6 6 l6 -3" class="cd-accent"/>`;

@@ -1,0 +1,2 @@
+/** The gallery card's line drawing of this demo (inner SVG of a 120×80 box; classes cd-wall, cd-line, cd-mass, cd-accent, cd-faint). */
+export const card = `<path d="M4 70 q14 -8 28 0 t28 0 t28 0 t28 0" class="cd-wall"/><rect x="40" y="8" width="40" height="18" rx="3" class="cd-mass"/><path d="M60 26 v4 l-5 3 l10 4 l-10 4 l5 3 v4" class="cd-line"/><rect x="48" y="48" width="24" height="10" rx="2" class="cd-mass"/><path d="M60 58 v3 l-4 2 l8 3 l-4 2 v2" class="cd-line"/>`;
