@@ -1,15 +1,12 @@
 /**
  * The parts of ../shared/spec/demos.md that are not built yet, in one place. The spec-conformance test checks
  * every demo section whose demo is registered and every "Added" block not listed here; it fails on a section or
- * block that is neither built nor listed, and on a listed one that is built already (remove it from here).
+ * block that is neither built nor listed. A registered demo is checked whatever this list says (registering it
+ * is the one step); an Added block stays listed until its issue builds it.
  */
 
 /** Spec sections (demo ids) with no registered demo yet, and the issue that adds each. */
 export const PENDING_SECTIONS: Readonly<Record<string, number>> = {
-  forced: 19,
-  friction: 19,
-  duffing: 20,
-  chain: 20,
 };
 
 /**
