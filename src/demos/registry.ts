@@ -7,6 +7,7 @@ import { free } from './free/definition.ts';
 import { pulse } from './pulse/definition.ts';
 import { base } from './base/definition.ts';
 import { forced } from './forced/definition.ts';
+import { friction } from './friction/definition.ts';
 import { pendulum } from './pendulum/definition.ts';
 import { beam } from './beam/definition.ts';
 import { twoDof } from './two-dof/definition.ts';
@@ -15,7 +16,7 @@ import { coupledPendulums } from './coupled-pendulums/definition.ts';
 import { quarterCar } from './quarter-car/definition.ts';
 import { absorber } from './absorber/definition.ts';
 
-export const demos: readonly DemoModel[] = [free, pulse, base, forced, pendulum, beam, twoDof, threeDof, coupledPendulums, quarterCar, absorber];
+export const demos: readonly DemoModel[] = [free, pulse, base, forced, friction, pendulum, beam, twoDof, threeDof, coupledPendulums, quarterCar, absorber];
 
 export function findDemo(id: string): DemoModel | undefined {
   return demos.find((d) => d.id === id);
