@@ -12,11 +12,12 @@ import { pendulum } from './pendulum/definition.ts';
 import { beam } from './beam/definition.ts';
 import { twoDof } from './two-dof/definition.ts';
 import { threeDof } from './three-dof/definition.ts';
+import { chain } from './chain/definition.ts';
 import { coupledPendulums } from './coupled-pendulums/definition.ts';
 import { quarterCar } from './quarter-car/definition.ts';
 import { absorber } from './absorber/definition.ts';
 
-export const demos: readonly DemoModel[] = [free, pulse, base, forced, friction, pendulum, beam, twoDof, threeDof, coupledPendulums, quarterCar, absorber];
+export const demos: readonly DemoModel[] = [free, pulse, base, forced, friction, pendulum, beam, twoDof, threeDof, chain, coupledPendulums, quarterCar, absorber];
 
 export function findDemo(id: string): DemoModel | undefined {
   return demos.find((d) => d.id === id);
