@@ -1,7 +1,6 @@
 /** `coupled-pendulums`: two pendulums joined by a spring, linear (the original's) or nonlinear model. */
 import { defineDemo, type DerivedOfDemo, type ParamsOfDemo } from '../../core/demo-model.ts';
 import { num, words } from '../../core/param-builders.ts';
-import { fmtNum } from '../../core/param.ts';
 import { integrate } from '../../models/integrate.ts';
 import { coupledPendulumsText } from './text.ts';
 import { beatFrequency, coupledEnergies, coupledRhs, linearFrequencies } from '../../models/coupled-pendulums.ts';
