@@ -8,6 +8,7 @@ import { pulse } from './pulse/definition.ts';
 import { base } from './base/definition.ts';
 import { forced } from './forced/definition.ts';
 import { friction } from './friction/definition.ts';
+import { duffing } from './duffing/definition.ts';
 import { pendulum } from './pendulum/definition.ts';
 import { beam } from './beam/definition.ts';
 import { twoDof } from './two-dof/definition.ts';
@@ -17,7 +18,7 @@ import { coupledPendulums } from './coupled-pendulums/definition.ts';
 import { quarterCar } from './quarter-car/definition.ts';
 import { absorber } from './absorber/definition.ts';
 
-export const demos: readonly DemoModel[] = [free, pulse, base, forced, friction, pendulum, beam, twoDof, threeDof, chain, coupledPendulums, quarterCar, absorber];
+export const demos: readonly DemoModel[] = [free, pulse, base, forced, friction, duffing, pendulum, beam, twoDof, threeDof, chain, coupledPendulums, quarterCar, absorber];
 
 export function findDemo(id: string): DemoModel | undefined {
   return demos.find((d) => d.id === id);
