@@ -1,7 +1,8 @@
 /**
  * A seeded browser fuzzer: random slider moves, key presses, button clicks, scrubber drags, typed junk, resizes and
  * theme switches, with invariants checked as it goes (no console error — the `log` fixture — and no NaN or
- * Infinity on screen) and the heap compared after warm-up and at the end.
+ * Infinity on screen) and the heap compared after warm-up and at the end. It takes a fixed number of actions, so a
+ * printed seed replays the same run on any machine, however loaded (a time budget would make it a timed test).
  */
 import type { Page } from '@playwright/test';
 
@@ -43,16 +44,16 @@ async function onScreenText(page: Page): Promise<string[]> {
   });
 }
 
-export async function fuzz(page: Page, seed: number, ms: number): Promise<FuzzReport> {
+/** A seeded run of exactly `count` actions: the same seed replays the same run on any machine, however slow. */
+export async function fuzz(page: Page, seed: number, count: number): Promise<FuzzReport> {
   const rnd = mulberry32(seed);
   const pick = <T,>(a: readonly T[]): T => a[Math.floor(rnd() * a.length)];
   const badText: string[] = [];
   let actions = 0;
   let heapWarm = 0;
-  const start = Date.now();
-  const warmAt = ms * 0.3;
-  while (Date.now() - start < ms) {
-    if (!heapWarm && Date.now() - start > warmAt) heapWarm = await heap(page);
+  const warmAt = Math.floor(count * 0.3);
+  while (actions < count) {
+    if (!heapWarm && actions >= warmAt) heapWarm = await heap(page);
     const r = rnd();
     if (await page.locator('dialog[open]').count()) await page.keyboard.press('Escape');
     if (r < 0.35) {

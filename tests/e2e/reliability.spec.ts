@@ -1,14 +1,15 @@
 /**
  * Generated for every demo page: a short seeded fuzz run, hostile links, hostile postMessage payloads, and a
- * bounded solve that ends with a notice and leaves the page responsive. VL_FUZZ_MS sets the fuzz time per page
- * (default 4 s in `npm test`; `npm run test:fuzz` runs 30 s per page). A failure prints its seed.
+ * bounded solve that ends with a notice and leaves the page responsive. VL_FUZZ_ACTIONS sets the number of fuzz
+ * actions per page (default 24 in `npm test`; `npm run test:fuzz` runs 300 per page): a fixed count, not a time
+ * window, so a failure replays exactly from its printed seed on any machine.
  */
 import { test, expect } from './fixtures.ts';
 import { demoPages } from './demo-pages.ts';
 import { fuzz } from './fuzz-driver.ts';
 import { HTTP_PORT, LMS_PORT, SUB_PATH } from '../../playwright.config.ts';
 
-const FUZZ_MS = Number(process.env.VL_FUZZ_MS ?? 4000);
+const FUZZ_ACTIONS = Number(process.env.VL_FUZZ_ACTIONS ?? 24);
 const BASE_SEED = Number(process.env.VL_FUZZ_SEED ?? 20261213);
 
 const HOSTILE = [
@@ -21,11 +22,11 @@ for (const [i, id] of demoPages.entries()) {
   test(`${id}: fuzz (seed ${BASE_SEED + i}) — no errors, no NaN on screen, heap bounded`, async ({ page, log, baseURL }) => {
     void log;
     test.skip(!baseURL?.startsWith('http'), 'the fuzzer runs over http (the same page code as from disk)');
-    test.setTimeout(FUZZ_MS + 60_000);
+    test.setTimeout(60_000 + FUZZ_ACTIONS * 2_000);
     await page.goto(`${id}.html?t=0.3`);
     await page.waitForFunction(() => window.vibrationLab !== undefined);
-    const r = await fuzz(page, BASE_SEED + i, FUZZ_MS);
-    expect(r.actions, `seed ${BASE_SEED + i}`).toBeGreaterThan(5);
+    const r = await fuzz(page, BASE_SEED + i, FUZZ_ACTIONS);
+    expect(r.actions, `seed ${BASE_SEED + i}`).toBe(FUZZ_ACTIONS);
     expect(r.badText, `seed ${BASE_SEED + i}`).toEqual([]);
     // Heap after the run ≤ 1.2 × after warm-up (+1 MB slack for JIT and caches on short runs).
     expect(r.heapEnd, `seed ${BASE_SEED + i}: heap ${r.heapWarm} → ${r.heapEnd}`).toBeLessThanOrEqual(r.heapWarm * 1.2 + 1e6);
@@ -90,11 +91,15 @@ test.describe('hostile postMessage payloads (every demo, http parent)', () => {
         { type: 'vibrationlab:set', params: { m: 2 }, big: 'y'.repeat(100_000) },
       ];
       for (const m of junk) await page.evaluate((msg) => (window as unknown as { sendToDemo(m: unknown): void }).sendToDemo(msg), m).catch(() => undefined);
-      await page.waitForTimeout(400);
+      // A get last: its reply comes after every earlier one (messages are handled in order, refusals at once).
+      await page.evaluate(() => (window as unknown as { sendToDemo(m: unknown): void }).sendToDemo({ type: 'vibrationlab:get' }));
+      const replies = (): Promise<{ type: string }[]> => page.evaluate(() => (window as unknown as { replies: { type: string }[] }).replies);
+      await expect.poll(async () => (await replies()).at(-1)?.type).toBe('vibrationlab:state');
       expect(await frame.evaluate(() => JSON.stringify(window.vibrationLab!.state().params))).toBe(before);
-      const replies = await page.evaluate(() => (window as unknown as { replies: { type: string }[] }).replies);
-      expect(replies.length).toBeGreaterThan(5);
-      expect(replies.every((r) => r.type === 'vibrationlab:error')).toBe(true);
+      const got = (await replies()).slice(0, -1);
+      // Only our own kind of message is answered (objects with a vibrationlab: type); every one of those is refused.
+      const ours = junk.filter((m) => m !== null && typeof m === 'object' && !Array.isArray(m) && String((m as { type?: unknown }).type).startsWith('vibrationlab:'));
+      expect(got.map((r) => r.type)).toEqual(ours.map(() => 'vibrationlab:error'));
       expect(await frame.locator('main').innerText()).not.toMatch(/NaN|Infinity|undefined/);
     });
   }
