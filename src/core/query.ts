@@ -10,7 +10,7 @@ import { clip } from './clip.ts';
 
 /** Page options that are not physics parameters (they never collide with a spec key). */
 /** The words each page option accepts (fuzz takes any short word). */
-const OPTION_WORDS: Readonly<Record<string, readonly string[]>> = {
+export const OPTION_WORDS: Readonly<Record<string, readonly string[]>> = {
   theme: ['auto', 'light', 'dark', 'projector'],
   angle: ['rad', 'deg'],
   freq: ['rads', 'Hz'],

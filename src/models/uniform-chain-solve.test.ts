@@ -120,13 +120,11 @@ describe('chain: starting shapes, clamps and exact zeros', () => {
 });
 
 describe('chain: cost and range', () => {
-  it('N = 200: the solve and 100 frames are fast (O(N²) a frame)', () => {
-    const t0 = performance.now();
+  // Its speed is the benchmark's to measure (npm run bench), not a timed test's: this checks the size only.
+  it('N = 200: 400 channels, finite frames over the run', () => {
     const traj = solveUniformChain({ ...base, N: 200, c: 2, j: 50, tEnd: 60 });
-    for (let n = 0; n < 100; n++) traj.at(0.6 * n);
-    const ms = performance.now() - t0;
-    expect(ms).toBeLessThan(500); // observed about 20–40 ms on 2 shared cores
     expect(traj.channels.length).toBe(400);
+    for (let n = 0; n < 100; n++) for (const v of Object.values(traj.at(0.6 * n))) expect(Number.isFinite(v)).toBe(true);
   });
 
   it('extreme valid inputs give finite frames', () => {

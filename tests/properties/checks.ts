@@ -57,7 +57,8 @@ export function sampleTimes(traj: Trajectory, count: number): number[] {
 /** The trajectory contract: finite channels on [t0, tReached], or a clean truncation. */
 export function checkTrajectory(model: DemoModel, p: Params, traj: Trajectory, samples = 40): void {
   const fail = (why: string): never => { throw new Error(`${model.id}.solve: ${why}`); };
-  const keys = model.channels.map((c) => c.key);
+  // Channels may depend on the parameters (chain's x1…xN): the contract is the model's channelsFor(p).
+  const keys = (model.channelsFor?.(p) ?? model.channels).map((c) => c.key);
   if (traj.channels.join() !== keys.join()) fail(`channels ${traj.channels.join()} are not the descriptors' ${keys.join()}`);
   if (traj.t0 !== 0) fail(`t0 = ${traj.t0}, not 0`);
   if (typeof p.tEnd === 'number' && traj.tEnd !== p.tEnd) fail(`tEnd = ${traj.tEnd}, not the parameter's ${p.tEnd}`);

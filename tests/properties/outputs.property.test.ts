@@ -40,7 +40,9 @@ for (const model of demos) {
     }
 
     it('derive() is finite for any valid parameters (null only with a note)', () => {
-      check(fc.property(modelParamsArb(model), (p) => { checkDerived(model, p); }), runs(300));
+      // friction's derive() runs its whole event-located solve (up to the step cap at extreme settings), so it
+      // gets fewer cases than the closed-form derives.
+      check(fc.property(modelParamsArb(model), (p) => { checkDerived(model, p); }), runs(model.id === 'friction' ? 30 : 300));
     }, TIMEOUT);
 
     if (model.kind === 'time') {
@@ -58,7 +60,7 @@ for (const model of demos) {
           const s = model.shape!(p, points);
           expect(s.x.length).toBe(points);
           expect(s.x[0]).toBe(0);
-          expect(s.x[points - 1]).toBe(p.L ?? s.x[points - 1]);
+          expect(s.x[points - 1], 'x ends at L (spec: x in [0, L])').toBe(p.L);
           for (const [k, ys] of Object.entries(s.series)) {
             expect(ys.length, k).toBe(points);
             const bad = ys.findIndex((y) => !Number.isFinite(y));

@@ -9,7 +9,7 @@ import fc from 'fast-check';
 import { demos } from '../../src/demos/registry.ts';
 import { modelParamsArb } from '../support/arbitrary-params.ts';
 import { checkValue } from '../../src/core/param.ts';
-import { parseQuery, serializeQuery, type PageState } from '../../src/core/query.ts';
+import { OPTION_WORDS, parseQuery, serializeQuery, type PageState } from '../../src/core/query.ts';
 import type { DemoModel } from '../../src/core/demo-model.ts';
 import { anyString, queryFor } from './hostile.ts';
 import { check, runs, TIMEOUT } from './config.ts';
@@ -46,14 +46,17 @@ function stateArb(model: DemoModel): fc.Arbitrary<PageState> {
     fc.constantFrom(0, Number.MIN_VALUE, 1e-300, 0.1, 1, 1e300, Number.MAX_VALUE),
     fc.double({ min: -12, max: 6, noNaN: true }).map((e) => 10 ** e),
   );
-  const option = fc.stringMatching(/^[A-Za-z0-9_-]{1,24}$/);
+  // A valid state's options: each option's own words (fuzz takes any short word).
+  const option = (k: string): fc.Arbitrary<string> => (OPTION_WORDS[k] ? fc.constantFrom(...OPTION_WORDS[k]) : fc.stringMatching(/^[A-Za-z0-9_-]{1,24}$/));
+  const options = fc.subarray([...OPTION_KEYS], { maxLength: 3 })
+    .chain((keys) => fc.tuple(...keys.map(option)).map((vs) => Object.fromEntries(keys.map((k, i) => [k, vs[i]]))));
   return fc.record({
     params: modelParamsArb(model),
     t,
     embed: fc.boolean(),
     lock: fc.subarray(model.params.map((d) => d.key)),
     hideControls: fc.boolean(),
-    options: fc.dictionary(fc.constantFrom(...OPTION_KEYS), option, { maxKeys: 3 }),
+    options,
   });
 }
 
