@@ -92,7 +92,7 @@ test('me > m is clamped for the unbalance with a notice, and accepted for the fo
   void log;
   await openDemo(page, 'forced', 'excitation=unbalance&m=2&me=3&t=0');
   expect((await demoState(page)).params.me).toBe(2);
-  await expect(page.locator('#notices')).toContainText('me ≤ m');
+  await expect(page.locator('#notices')).toContainText('me must be at most m');
   await openDemo(page, 'forced', 'excitation=force&m=2&me=3&t=0');
   expect((await demoState(page)).params.me).toBe(3);
 });

@@ -57,7 +57,7 @@ for (const id of demoPages) {
       const csv = await saved(page, () => csvButton.click());
       expect(csv.name).toBe(`vibration-lab-${id}.csv`);
       const rows = parseCsv(csv.data.toString('utf8'));
-      expect(rows[0][0]).toBe('t [s]');
+      expect(rows[0][0]).toBe(id === 'beam' ? 'x [m]' : 't [s]');
       expect(rows[0].slice(-2)).toEqual(['parameter', 'value']);
       expect(new Set(rows.map((r) => r.length)).size).toBe(1);
       expect(rows.length).toBeGreaterThan(20);
