@@ -1,6 +1,9 @@
 /**
- * Browser tests on Debian's Chromium, every spec run two ways: over http at a sub path, and from disk
- * (file://, as the unzipped offline build). Run after `npm run build`.
+ * Browser tests on Debian's Chromium, run two ways: over http at a sub path (every spec), and from disk (file://,
+ * as the unzipped offline build). Every page is the same code either way, so from disk runs what can differ
+ * there: each page's generated product check (load, display settings, every export, copy link, the URL, play),
+ * embedding (a file:// page in an LMS frame, its snippet) and the built page set; the per-demo, accessibility,
+ * sweep and fuzz specs run over http only. Run after `npm run build`.
  */
 import { defineConfig } from '@playwright/test';
 import { pathToFileURL } from 'node:url';
@@ -17,7 +20,8 @@ export default defineConfig({
   testDir: 'tests/e2e',
   timeout: 30_000,
   workers: 1,
-  retries: process.env.CI ? 1 : 0,
+  // A flaky test must fail, not pass on its second try: no retries, in CI as anywhere.
+  retries: 0,
   reporter: process.env.CI ? 'list' : 'line',
   use: {
     launchOptions: {
@@ -29,7 +33,11 @@ export default defineConfig({
   },
   projects: [
     { name: 'http', use: { baseURL: `http://127.0.0.1:${HTTP_PORT}${SUB_PATH}` } },
-    { name: 'file', use: { baseURL: pathToFileURL(resolve(DIST)).href + '/' } },
+    {
+      name: 'file',
+      testMatch: ['product.spec.ts', 'embed.spec.ts', 'pages-match-registry.spec.ts'],
+      use: { baseURL: pathToFileURL(resolve(DIST)).href + '/' },
+    },
   ],
   webServer: [
     {

@@ -5,6 +5,7 @@ import { base } from '../demos/base/definition.ts';
 import { defaults } from '../core/param.ts';
 import { baseExact, phase, transmissibility, type BaseParams } from './base-excitation.ts';
 import { sharedPath } from '../../tests/support/shared-dir.ts';
+import { expectHeld } from '../../tests/support/reference-fixture.ts';
 
 interface CCase {
   id: string;
@@ -29,6 +30,11 @@ function specError(ours: number[], refv: number[]): number {
   return worst / Math.max(peak, 1e-12);
 }
 
+/** e per case (worst of x and w from the integrator), about ten times what it achieves at rtol 1e-10; observed: C1 9.3e-10, C2 9.6e-11. */
+const INTEGRATOR: Record<string, number> = { C1: 1e-8, C2: 1e-9 };
+/** e of the closed form baseExact (worst of x and v); observed: C1 3.2e-14, C2 2.7e-14. */
+const CLOSED_FORM: Record<string, number> = { C1: 4e-13, C2: 3e-13 };
+
 /** Steady amplitude and lag straight from the dimensional complex FRF X/Z = (k + icΩ)/(k − mΩ² + icΩ). */
 function complexFrf(m: number, k: number, c: number, W: number): { amp: number; lag: number } {
   const nr = k, ni = c * W, dr = k - m * W * W, di = c * W;
@@ -39,19 +45,18 @@ function complexFrf(m: number, k: number, c: number, W: number): { amp: number; 
 
 describe('base excitation against the reference (C_base_excitation.json)', () => {
   for (const c of ref.cases) {
-    it(`${c.id}: integrator (e ≤ 1e-6), closed form (e ≤ 1e-10), derived values`, () => {
+    it(`${c.id}: integrator and closed form held at their bounds, derived values`, () => {
       const q: BaseParams = { ...c.parameters, ...c.initial_conditions };
       const p = { ...defaults(base.params), m: q.m, k: q.k, zeta: q.zeta, Z: q.Z, r: q.r, x0: q.x0, v0: q.v0, tEnd: 10 };
       const traj = base.solve(p);
       expect(traj.truncated).toBe(false);
       const fr = c.t.map((t) => traj.at(t));
-      expect(specError(fr.map((f) => f.x), c.values.x)).toBeLessThan(1e-6);
       const zRef = c.t.map((t) => q.Z * Math.cos(c.parameters.Omega_rad_s * t));
       expect(specError(fr.map((f) => f.z), zRef)).toBeLessThan(1e-12);
-      expect(specError(fr.map((f) => f.w), c.values.x.map((x, i) => x - zRef[i]))).toBeLessThan(1e-6);
+      const e = Math.max(specError(fr.map((f) => f.x), c.values.x), specError(fr.map((f) => f.w), c.values.x.map((x, i) => x - zRef[i])));
+      expectHeld(e, INTEGRATOR, c.id, 'x, w');
       const ex = c.t.map((t) => baseExact(q, t));
-      expect(specError(ex.map((e) => e[0]), c.values.x)).toBeLessThan(1e-10);
-      expect(specError(ex.map((e) => e[1]), c.values.v)).toBeLessThan(1e-10);
+      expectHeld(Math.max(specError(ex.map((v) => v[0]), c.values.x), specError(ex.map((v) => v[1]), c.values.v)), CLOSED_FORM, c.id, 'closed form');
 
       const d = base.derive(p).values;
       expect(Math.abs((d.wn as number) / c.derived.omega_n_rad_s - 1)).toBeLessThan(1e-9);

@@ -8,6 +8,7 @@ import type { Trajectory } from '../core/trajectory.ts';
 import { pendulumEnergy, pendulumRegime, periodRatio, separatrixOmega, smallAnglePeriod } from './pendulum.ts';
 import { pendulumExact } from './pendulum-exact.ts';
 import { sharedPath } from '../../tests/support/shared-dir.ts';
+import { expectHeld } from '../../tests/support/reference-fixture.ts';
 
 interface DCase {
   id: string;
@@ -22,6 +23,14 @@ const ref = JSON.parse(fs.readFileSync(sharedPath('reference', 'D_pendulum.json'
 function paramsOf(c: DCase): ParamsOfDemo<typeof pendulum> {
   return { ...defaults(pendulum.params), L: c.parameters.L, g: c.parameters.g, theta0: c.initial_conditions.theta0, omega0: c.initial_conditions.omega0 };
 }
+
+/**
+ * e per case (worst of θ and ω from the integrator), about ten times what it achieves at rtol 1e-10; observed:
+ * D1 2.5e-10, D2 7.5e-10, D4 8.0e-9, D5 2.4e-8 (D4 and D5 pass close to the top, which amplifies any error).
+ */
+const INTEGRATOR: Record<string, number> = { D1: 3e-9, D2: 8e-9, D4: 9e-8, D5: 3e-7 };
+/** e of the elliptic-function solution pendulumExact (worst of θ and ω); observed: D1 3.9e-14, D2 5.0e-14, D4 2.6e-14, D5 1.8e-14. */
+const EXACT: Record<string, number> = { D1: 4e-13, D2: 5e-13, D4: 3e-13, D5: 2e-13 };
 
 /** The spec's error measure: max |ours − ref| / max |ref| over the reference grid. */
 function specError(ours: (i: number) => number, refv: number[]): number {
@@ -59,17 +68,15 @@ function bisect(h: (t: number) => number, a: number, b: number): number {
 
 describe('pendulum against the reference (D_pendulum.json)', () => {
   for (const c of ref.cases) {
-    it(`${c.id}: integrator and exact solution within the spec's error; derived values`, () => {
+    it(`${c.id}: integrator and exact solution held at their bounds; derived values`, () => {
       const p = paramsOf(c);
       const traj = pendulum.solve({ ...p, tEnd: c.t[c.t.length - 1] });
       expect(traj.truncated).toBe(false);
       const frames = c.t.map((t) => traj.at(t));
-      expect(specError((i) => frames[i].theta, c.values.theta)).toBeLessThan(1e-6);
-      expect(specError((i) => frames[i].omega, c.values.omega)).toBeLessThan(1e-6);
+      expectHeld(Math.max(specError((i) => frames[i].theta, c.values.theta), specError((i) => frames[i].omega, c.values.omega)), INTEGRATOR, c.id, 'θ, ω');
       const exact = pendulumExact({ L: c.parameters.L, g: c.parameters.g, theta0: c.initial_conditions.theta0, omega0: c.initial_conditions.omega0 });
       const ex = c.t.map((t) => exact(t));
-      expect(specError((i) => ex[i][0], c.values.theta)).toBeLessThan(1e-10);
-      expect(specError((i) => ex[i][1], c.values.omega)).toBeLessThan(1e-10);
+      expectHeld(Math.max(specError((i) => ex[i][0], c.values.theta), specError((i) => ex[i][1], c.values.omega)), EXACT, c.id, 'exact');
 
       const d = pendulum.derive(p).values;
       const rel = (a: unknown, b: number) => Math.abs((a as number) / b - 1);

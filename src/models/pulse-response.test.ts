@@ -5,6 +5,7 @@ import { pulse } from '../demos/pulse/definition.ts';
 import { PULSE_SHAPES, loadAt, loadBreakpoints, type PulseShape } from './pulse-load.ts';
 import { pulseResponse } from './pulse-response.ts';
 import { sharedPath } from '../../tests/support/shared-dir.ts';
+import { expectHeld } from '../../tests/support/reference-fixture.ts';
 
 interface BCase {
   id: string;
@@ -25,15 +26,25 @@ function specError(ours: number[], refv: number[]): number {
   return worst / Math.max(peak, 1e-12);
 }
 
+/**
+ * e of the closed form per case, about ten times what it achieves (the reference prints 14 digits); observed:
+ * B1 2.7e-14, B3 2.8e-14, B4 2.7e-14, B5 2.4e-14, B8 2.9e-14, B9 4.9e-14, B10 4.7e-14, B11 4.9e-14, B13 3.2e-14,
+ * B14 3.5e-14, B16 3.0e-14, B17 3.3e-14, B20 4.6e-14.
+ */
+const CLOSED_FORM: Record<string, number> = {
+  B1: 3e-13, B3: 3e-13, B4: 3e-13, B5: 3e-13, B8: 3e-13, B9: 5e-13, B10: 5e-13,
+  B11: 5e-13, B13: 4e-13, B14: 4e-13, B16: 4e-13, B17: 4e-13, B20: 5e-13,
+};
+
 const shapeArb = fc.constantFrom(...PULSE_SHAPES);
 const zetaArb = fc.oneof(fc.constant(0), fc.constant(1), fc.double({ min: 0, max: 1, noNaN: true }), fc.double({ min: 1, max: 3, noNaN: true }));
 
 describe('exact pulse response (Duhamel, piece by piece)', () => {
-  it('matches every case of B_sdof_forced.json to 1e-10', () => {
+  it('matches every case of B_sdof_forced.json at its bound', () => {
     for (const c of ref.cases) {
       const p = c.parameters;
       const r = pulseResponse(SHAPE[c.label.split(',')[0].trim()], Math.sqrt(p.k / p.m), p.zeta, p.td ?? 1);
-      expect(specError(c.t.map((t) => r.at(t)[0]), c.values.x_norm), c.id).toBeLessThan(1e-10);
+      expectHeld(specError(c.t.map((t) => r.at(t)[0]), c.values.x_norm), CLOSED_FORM, c.id, 'closed form');
     }
   });
 

@@ -2,7 +2,7 @@
  * WCAG 2.2 AA by axe on every page, in each theme, paused and playing, and with each dialog open; plus
  * keyboard-only tasks, reduced motion, the live region's rate, and touch on a phone viewport.
  */
-import { test, expect, openDemo } from './fixtures.ts';
+import { test, expect, afterFrames, openDemo } from './fixtures.ts';
 import { demoPages } from './demo-pages.ts';
 import AxeBuilder from '@axe-core/playwright';
 import type { Page } from '@playwright/test';
@@ -79,8 +79,7 @@ for (const id of demoPages) {
     // Play and pause with the keyboard from the play button.
     await page.locator('[data-action="play"]').focus();
     await page.keyboard.press('Enter');
-    await page.waitForTimeout(200);
-    expect(await page.evaluate(() => window.vibrationLab!.state().playing)).toBe(true);
+    await expect.poll(() => page.evaluate(() => window.vibrationLab!.state().playing)).toBe(true);
     await page.keyboard.press('Enter');
     expect(await page.evaluate(() => window.vibrationLab!.state().playing)).toBe(false);
     // Reset the parameters.
@@ -128,7 +127,7 @@ test.describe('reduced motion', () => {
     void log;
     await page.goto('free.html');
     await page.waitForFunction(() => window.vibrationLab !== undefined);
-    await page.waitForTimeout(300);
+    await afterFrames(page, 12); // frames enough for an autoplay to have started
     expect(await page.evaluate(() => window.vibrationLab!.state())).toMatchObject({ playing: false, t: 0 });
     await page.locator('input.scrubber').fill('800');
     expect(await page.evaluate(() => window.vibrationLab!.state().t)).toBeGreaterThan(1);
@@ -141,17 +140,20 @@ test('the live description updates after a change settles, never per frame', asy
   void log;
   await page.goto('free.html');
   await page.waitForFunction(() => window.vibrationLab !== undefined);
-  await page.waitForTimeout(1300);
   const live = page.locator('#scene-description');
   await expect(live).toHaveAttribute('aria-live', 'polite');
+  // The first description, written once the load has settled (a rewrite with the same text does not count).
   await expect(live).toContainText('underdamped');
+  await expect(live).toHaveAttribute('data-updates', /^\d+$/);
   const n0 = Number(await live.getAttribute('data-updates'));
-  await page.waitForTimeout(1500); // playing: ~90 frames
+  const t0 = await page.evaluate(() => window.vibrationLab!.state().t);
+  await afterFrames(page, 90); // playing: 90 frames, none of which may rewrite it
+  expect(await page.evaluate(() => window.vibrationLab!.state().t)).toBeGreaterThan(t0);
   expect(Number(await live.getAttribute('data-updates'))).toBe(n0);
   await page.locator('input.num[data-key="zeta"]').fill('2');
   await page.locator('input.num[data-key="zeta"]').press('Enter');
   await expect(live).toContainText('overdamped');
-  expect(Number(await live.getAttribute('data-updates'))).toBe(n0 + 1);
+  await expect(live).toHaveAttribute('data-updates', String(n0 + 1));
 });
 
 test.describe('phone', () => {

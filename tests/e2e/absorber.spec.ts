@@ -1,6 +1,6 @@
 /**
  * The `absorber` page (issue: quarter-car suspension on a road and tuned vibration absorber). Runs over http at
- * a sub path and from file://.
+ * a sub path (from disk: product.spec.ts).
  */
 import { test, expect, demoState, openDemo } from './fixtures.ts';
 import type { Page } from '@playwright/test';

@@ -1,6 +1,6 @@
-/** The `base` page (issue: demos pulse, base, pendulum). Runs over http at a sub path and from file://. */
+/** The `base` page (issue: demos pulse, base, pendulum). Runs over http at a sub path (from disk: product.spec.ts). */
 import type { Page } from '@playwright/test';
-import { test, expect, demoState, openDemo, settledQuery } from './fixtures.ts';
+import { test, expect, demoState, openDemo, settledQuery, timeOf } from './fixtures.ts';
 
 /** The x offset of a translated scene group. */
 async function shiftX(page: Page, selector: string): Promise<number> {
@@ -22,10 +22,8 @@ test('loads without errors, shows the readouts, the curves with their markers, a
   await expect(page.locator('[data-plot="phase"] circle.marker')).toHaveCount(1);
   await expect(page.locator('[data-plot="tr"] .guide-label')).toHaveText('√2');
   const t0 = (await demoState(page)).t;
-  await page.waitForTimeout(400);
-  const s = await demoState(page);
-  expect(s.playing).toBe(true);
-  expect(s.t).toBeGreaterThan(t0);
+  await expect.poll(() => timeOf(page)).toBeGreaterThan(t0);
+  expect((await demoState(page)).playing).toBe(true);
 });
 
 test('keyboard on the r slider moves the transmissibility marker and changes the plots and the URL', async ({ page, log }) => {
@@ -45,7 +43,8 @@ test('keyboard on the r slider moves the transmissibility marker and changes the
   // Up to isolation: at r = 3 the marker is far to the right and below TR = 1 (larger cy on the plot).
   await page.locator('input.num[data-key="r"]').fill('3');
   await page.locator('input.num[data-key="r"]').press('Enter');
-  expect(Number(await marker.getAttribute('cx'))).toBeGreaterThan(before.cx + 100);
+  // The plots redraw on the next animation frame: wait for the marker, not for a time.
+  await expect.poll(async () => Number(await marker.getAttribute('cx'))).toBeGreaterThan(before.cx + 100);
   expect(Number(await marker.getAttribute('cy'))).toBeGreaterThan(before.cy + 20);
   await expect(page.locator('[data-readout="TR"]')).toHaveText('0.1304');
 });

@@ -2,7 +2,7 @@
  * Browser checks shared by the chain pages (two-dof, three-dof): one set of tests, registered per page, as the
  * two pages come from one view factory.
  */
-import { test, expect, demoState, openDemo, settledQuery } from './fixtures.ts';
+import { test, expect, demoState, openDemo, settledQuery, timeOf } from './fixtures.ts';
 import type { Page } from '@playwright/test';
 
 interface ChainCase {
@@ -62,9 +62,7 @@ export function chainTests(c: ChainCase): void {
       await expect(page.locator(`[data-mode-row="${r}"] .modal-share`)).toHaveText('100 %');
       // The button starts the motion from t = 0.
       expect(s.playing).toBe(true);
-      await page.waitForTimeout(700);
-      const played = await demoState(page);
-      expect(played.t).toBeGreaterThan(0.2);
+      await expect.poll(() => timeOf(page)).toBeGreaterThan(0.2);
       expect(offShape(await displacements(page, c.count), phi)).toBeLessThan(1e-6);
       // Anywhere on the run the blocks keep the shape's ratios.
       for (const t of [1.37, 4.91, 8.53]) {

@@ -1,5 +1,5 @@
-/** The `chain` page (issue 20: a chain of N masses toward the string). Runs over http and from file://. */
-import { test, expect, demoState, openDemo, settledQuery } from './fixtures.ts';
+/** The `chain` page (issue 20: a chain of N masses toward the string). Runs over http at a sub path (from disk: product.spec.ts). */
+import { test, expect, demoState, openDemo, settledQuery, settle } from './fixtures.ts';
 import type { Page } from '@playwright/test';
 
 /** The current frame's displacements x1…xN. */
@@ -109,6 +109,7 @@ test('transverse view and N = 200 (beyond the slider): a string of beads, 200 ta
   await expect(page.locator('.scene .chain-bead:visible')).toHaveCount(200);
   await expect(page.locator('[data-mode-row]')).toHaveCount(200);
   await page.locator('select[data-key="view"]').selectOption('longitudinal');
+  await settle(page);
   // Along the line 30 of the 200 masses are drawn, spread evenly, each with a tick.
   await expect(page.locator('.scene .chain-ticks')).toBeVisible();
   await expect(page.locator('.scene .chain-bead:visible')).toHaveCount(30);

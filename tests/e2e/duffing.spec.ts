@@ -1,6 +1,6 @@
 /**
- * The `duffing` page (issue: the Duffing oscillator and the chain of N masses). Runs over http at a sub path and
- * from file://.
+ * The `duffing` page (issue: the Duffing oscillator and the chain of N masses). Runs over http at a sub path
+ * (from disk: product.spec.ts).
  */
 import { test, expect, demoState, openDemo, settledQuery } from './fixtures.ts';
 import type { Page } from '@playwright/test';

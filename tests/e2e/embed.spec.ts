@@ -106,13 +106,14 @@ test('postMessage from a sibling frame is ignored', async ({ page, log }) => {
     sib.addEventListener('message', (e) => sib.got!.push(e.data));
     (sib as unknown as { eval(s: string): void }).eval(`parent.frames[0].postMessage({ type: 'vibrationlab:set', params: { k: 999 } }, '${origin}')`);
   }, new URL(DEMO).origin);
-  await page.waitForTimeout(300);
+  // A get from the parent, answered only after the post above has been handled (messages arrive in order).
+  await send(page, { type: 'vibrationlab:get' });
   // The first post came from the parent's own script (source = parent) and is applied; reset and test the sibling alone.
   await send(page, { type: 'vibrationlab:set', params: { k: 200 } });
   await page.evaluate((origin) => {
     (window.frames[1] as unknown as { eval(s: string): void }).eval(`parent.frames[0].postMessage({ type: 'vibrationlab:set', params: { k: 777 } }, '${origin}')`);
   }, new URL(DEMO).origin);
-  await page.waitForTimeout(300);
+  await send(page, { type: 'vibrationlab:get' });
   expect(await frame.evaluate(() => window.vibrationLab!.state().params.k)).toBe(200);
   expect(await page.evaluate(() => (window.frames[1] as unknown as { got: unknown[] }).got.length)).toBe(0);
 });

@@ -36,10 +36,10 @@ export const test = base.extend<{ log: PageLog }>({
 export { expect };
 
 /** The demo's handle (window.vibrationLab) state, read in the page. */
-export async function demoState(page: Page): Promise<{ params: Record<string, number | string>; t: number; playing: boolean; derived: { values: Record<string, unknown> } }> {
+export async function demoState(page: Page): Promise<{ params: Record<string, number | string>; t: number; playing: boolean; derived: { values: Record<string, unknown> }; frame: Record<string, number> }> {
   return page.evaluate(() => {
     const s = window.vibrationLab!.state();
-    return { params: s.params, t: s.t, playing: s.playing, derived: s.derived } as never;
+    return { params: s.params, t: s.t, playing: s.playing, derived: s.derived, frame: s.frame } as never;
   });
 }
 
@@ -49,10 +49,43 @@ export async function openDemo(page: Page, id: string, query = 't=0'): Promise<v
   await page.waitForFunction(() => window.vibrationLab !== undefined);
 }
 
-/** The query string the page has written (after its debounce). */
+/**
+ * The query string once the page has written its state, however slow the machine: the handle's state() first
+ * applies any pending change (which hands the state to the URL writer and starts its 200 ms debounce), then a
+ * page timer set after that one fires after it (a page runs its timers in deadline order), and the query is read
+ * in the page itself — no guess at how long a write takes.
+ */
 export async function settledQuery(page: Page): Promise<URLSearchParams> {
-  await page.waitForTimeout(350);
-  return new URL(page.url()).searchParams;
+  const search = await page.evaluate(() => {
+    window.vibrationLab!.state();
+    return new Promise<string>((done) => { setTimeout(() => done(location.search), 250); });
+  });
+  return new URLSearchParams(search);
+}
+
+/**
+ * Resolves after n animation frames of the page: for a check that something did not happen (time stood still
+ * while paused, no live-region update while playing), the page has had those frames to do it.
+ */
+export async function afterFrames(page: Page, n: number): Promise<void> {
+  await page.evaluate((count) => new Promise<void>((done) => {
+    let left = count;
+    const tick = (): void => { if (--left <= 0) done(); else requestAnimationFrame(tick); };
+    requestAnimationFrame(tick);
+  }), n);
+}
+
+/**
+ * Runs any parameter change still waiting for its animation frame (the handle's reads flush it), so that what
+ * the views show next is the committed state: call it after a typed entry or a key press, before reading the page.
+ */
+export async function settle(page: Page): Promise<void> {
+  await page.evaluate(() => { window.vibrationLab!.state(); });
+}
+
+/** The page's time t now (for expect.poll: wait until the clock has moved). */
+export function timeOf(page: Page): Promise<number> {
+  return page.evaluate(() => window.vibrationLab!.state().t);
 }
 
 // window.vibrationLab is declared by src/shell/start-demo.ts (the page's handle).

@@ -1,6 +1,6 @@
-/** The `forced` page (issue 19: harmonic force and resonance). Runs over http at a sub path and from file://. */
+/** The `forced` page (issue 19: harmonic force and resonance). Runs over http at a sub path (from disk: product.spec.ts). */
 import type { Page } from '@playwright/test';
-import { test, expect, demoState, openDemo, settledQuery } from './fixtures.ts';
+import { test, expect, demoState, openDemo, settledQuery, settle } from './fixtures.ts';
 
 const markerXs = (page: Page, plot: string): Promise<number[]> =>
   page.locator(`[data-plot="${plot}"] circle.marker`).evaluateAll((cs) => cs.map((c) => Number(c.getAttribute('cx'))));
@@ -72,6 +72,7 @@ test('the force arrow follows F(t) in length and sign; the unbalance rotor turns
   await expect(page.locator('.scene .forced-rotor')).toBeHidden();
 
   await page.locator('select.word[data-key="excitation"]').selectOption('unbalance');
+  await settle(page);
   await expect(page.locator('.scene .forced-rotor')).toBeVisible();
   expect((await settledQuery(page)).get('excitation')).toBe('unbalance');
   // M = r²/D at the same r and ζ; the force curve of the current ζ is added, dashed.

@@ -1,5 +1,5 @@
-/** The `free` page end to end (issue: foundation). Runs over http at a sub path and from file://. */
-import { test, expect, demoState, openDemo, settledQuery } from './fixtures.ts';
+/** The `free` page end to end (issue: foundation). Runs over http at a sub path (from disk: product.spec.ts). */
+import { test, expect, afterFrames, demoState, openDemo, settledQuery, timeOf } from './fixtures.ts';
 
 test('loads, shows the equation, readouts and moves at once', async ({ page, log }) => {
   void log;
@@ -9,10 +9,8 @@ test('loads, shows the equation, readouts and moves at once', async ({ page, log
   await expect(page.locator('[data-readout="wn"]')).toHaveText('6.325 rad/s');
   await expect(page.locator('[data-readout="regime"]')).toHaveText('underdamped');
   const t0 = (await demoState(page)).t;
-  await page.waitForTimeout(400);
-  const s = await demoState(page);
-  expect(s.playing).toBe(true);
-  expect(s.t).toBeGreaterThan(t0);
+  await expect.poll(() => timeOf(page)).toBeGreaterThan(t0);
+  expect((await demoState(page)).playing).toBe(true);
 });
 
 test('keyboard on a slider changes the plot, the readouts and the URL', async ({ page, log }) => {
@@ -108,15 +106,13 @@ test('play advances t; Space toggles play; pause stops it', async ({ page, log }
   await openDemo(page, 'free');
   expect((await demoState(page)).playing).toBe(false);
   await page.locator('[data-action="play"]').click();
-  await page.waitForTimeout(300);
-  const s1 = await demoState(page);
-  expect(s1.playing).toBe(true);
-  expect(s1.t).toBeGreaterThan(0.1);
+  await expect.poll(() => timeOf(page)).toBeGreaterThan(0.1);
+  expect((await demoState(page)).playing).toBe(true);
   await page.locator('body').click({ position: { x: 5, y: 300 } });
   await page.keyboard.press('Space');
   const s2 = await demoState(page);
   expect(s2.playing).toBe(false);
-  await page.waitForTimeout(200);
+  await afterFrames(page, 12);
   expect((await demoState(page)).t).toBe(s2.t);
   await page.locator('[data-action="step-forward"]').click();
   expect((await demoState(page)).t).toBeGreaterThan(s2.t);
@@ -144,17 +140,19 @@ test('the gallery links to the demo', async ({ page, log }) => {
   await expect(page.locator('h1')).toHaveText('Free vibration');
 });
 
-test('the instructor note offers an assignment link with the first prompt\'s parameters locked', async ({ page, log }) => {
+test('the instructor note\'s assignment link locks m, k and the start, not the ζ students must find', async ({ page, log }) => {
   void log;
   await openDemo(page, 'free');
   await page.locator('details.instructor summary').click();
   const a = page.locator('a[data-assignment]');
+  await expect(page.locator('p.assignment-link')).toContainText('students vary ζ');
   const href = (await a.getAttribute('href'))!;
   const q = new URL(href, 'http://x/').searchParams;
   expect(q.get('embed')).toBe('1');
-  expect(q.get('lock')!.split(',').sort()).toEqual(['k', 'm', 'zeta']);
+  expect(q.get('lock')!.split(',').sort()).toEqual(['k', 'm', 'v0', 'x0']);
   await a.click();
   await page.waitForFunction(() => window.vibrationLab !== undefined);
   await expect(page.locator('input.slider[data-key="m"]')).toBeDisabled();
-  expect((await demoState(page)).params.m).toBe(20);
+  await expect(page.locator('input.slider[data-key="zeta"]')).toBeEnabled();
+  expect((await demoState(page)).params).toMatchObject({ m: 5, k: 200, x0: 0.05, v0: 0 });
 });

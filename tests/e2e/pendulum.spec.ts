@@ -1,6 +1,6 @@
-/** The `pendulum` page (issue: demos pulse, base, pendulum). Runs over http at a sub path and from file://. */
+/** The `pendulum` page (issue: demos pulse, base, pendulum). Runs over http at a sub path (from disk: product.spec.ts). */
 import type { Page } from '@playwright/test';
-import { test, expect, demoState, openDemo, settledQuery } from './fixtures.ts';
+import { test, expect, demoState, openDemo, settledQuery, timeOf } from './fixtures.ts';
 
 /** The body's bob and pivot in scene pixels (the ghost is the other pendulum). */
 async function bob(page: Page): Promise<{ x: number; y: number; px: number; py: number }> {
@@ -38,10 +38,8 @@ test('loads without errors, shows the exact period, the separatrix and the perio
   expect(await series.nth(0).getAttribute('stroke')).not.toBe(await series.nth(1).getAttribute('stroke'));
   expect(await series.nth(0).getAttribute('stroke-dasharray')).not.toBe(await series.nth(1).getAttribute('stroke-dasharray'));
   const t0 = (await demoState(page)).t;
-  await page.waitForTimeout(400);
-  const s = await demoState(page);
-  expect(s.playing).toBe(true);
-  expect(s.t).toBeGreaterThan(t0);
+  await expect.poll(() => timeOf(page)).toBeGreaterThan(t0);
+  expect((await demoState(page)).playing).toBe(true);
 });
 
 test('keyboard on the θ0 slider changes the plots, the period marker and the URL', async ({ page, log }) => {

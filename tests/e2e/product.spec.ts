@@ -1,9 +1,10 @@
 /**
  * Generated for every demo page: every product feature used once — display settings (themes, units), exports
  * (CSV, SVG, PNG), copy link, play/pause — with a CSP violation listener that must stay silent, no console error and
- * no request off the page's origin (the `log` fixture). Runs over http and from file://.
+ * no request off the page's origin (the `log` fixture), and a slider followed by the URL. Runs over http and from
+ * file://: it is each page's check from disk.
  */
-import { test, expect } from './fixtures.ts';
+import { test, expect, settledQuery } from './fixtures.ts';
 import { demoPages } from './demo-pages.ts';
 import { JSDOM } from 'jsdom';
 import { readFileSync } from 'node:fs';
@@ -52,18 +53,18 @@ for (const id of demoPages) {
     expect(text).not.toMatch(/NaN|Infinity|undefined/);
 
     await page.locator('[data-action="export"]').click();
+    // Every demo exports a CSV: a time series, or for the shape demo (beam) its shape over x, as the CLI prints it.
     const csvButton = page.locator('[data-export="csv"]');
-    if (await csvButton.count()) {
-      const csv = await saved(page, () => csvButton.click());
-      expect(csv.name).toBe(`vibration-lab-${id}.csv`);
-      const rows = parseCsv(csv.data.toString('utf8'));
-      expect(rows[0][0]).toBe(id === 'beam' ? 'x [m]' : 't [s]');
-      expect(rows[0].slice(-2)).toEqual(['parameter', 'value']);
-      expect(new Set(rows.map((r) => r.length)).size).toBe(1);
-      expect(rows.length).toBeGreaterThan(20);
-      for (const r of rows.slice(1, 20)) for (const c of r.slice(0, -2)) expect(Number.isFinite(Number(c))).toBe(true);
-      expect(rows.some((r) => r.at(-2) === 'version')).toBe(true);
-    }
+    await expect(csvButton).toHaveCount(1);
+    const csv = await saved(page, () => csvButton.click());
+    expect(csv.name).toBe(`vibration-lab-${id}.csv`);
+    const rows = parseCsv(csv.data.toString('utf8'));
+    expect(rows[0][0]).toBe(id === 'beam' ? 'x [m]' : 't [s]');
+    expect(rows[0].slice(-2)).toEqual(['parameter', 'value']);
+    expect(new Set(rows.map((r) => r.length)).size).toBe(1);
+    expect(rows.length).toBeGreaterThan(20);
+    for (const r of rows.slice(1, 20)) for (const c of r.slice(0, -2)) expect(Number.isFinite(Number(c))).toBe(true);
+    expect(rows.some((r) => r.at(-2) === 'version')).toBe(true);
     const svg = await saved(page, () => page.locator('[data-export="svg-scene"]').click());
     const doc = new JSDOM(svg.data.toString('utf8'), { contentType: 'image/svg+xml' }).window.document;
     expect(doc.documentElement.tagName).toBe('svg');
@@ -75,10 +76,19 @@ for (const id of demoPages) {
     expect(png.data.readUInt32BE(20)).toBeGreaterThan(100);
     await page.locator('dialog[open] [data-action="close-dialog"]').click();
 
+    // A slider moved by key is followed by the URL (from disk too: the state lives in the file URL's query).
+    const slider = page.locator('input.slider').first();
+    const key = await slider.getAttribute('data-key');
+    const v0 = await slider.inputValue();
+    await slider.focus();
+    await page.keyboard.press(v0 === (await slider.getAttribute('max')) ? 'ArrowLeft' : 'ArrowRight');
+    expect((await settledQuery(page)).get(key!)).not.toBeNull();
+
     await page.locator('[data-action="copy-link"]').click();
     await expect(page.locator('#status')).toContainText(/[Ll]ink/);
+    const t0 = await page.evaluate(() => window.vibrationLab!.state().t);
     await page.locator('[data-action="play"]').click();
-    await page.waitForTimeout(250);
+    await expect.poll(() => page.evaluate(() => window.vibrationLab!.state().t)).not.toBe(t0);
     await page.locator('[data-action="play"]').click();
     expect(await page.evaluate(() => (window as unknown as { cspViolations: string[] }).cspViolations)).toEqual([]);
   });

@@ -1,6 +1,6 @@
-/** The `pulse` page (issue: demos pulse, base, pendulum). Runs over http at a sub path and from file://. */
+/** The `pulse` page (issue: demos pulse, base, pendulum). Runs over http at a sub path (from disk: product.spec.ts). */
 import type { Page } from '@playwright/test';
-import { test, expect, demoState, openDemo, settledQuery } from './fixtures.ts';
+import { test, expect, demoState, openDemo, settledQuery, timeOf, settle } from './fixtures.ts';
 
 const SHAPES = ['step', 'rectangular', 'ramp', 'triangular', 'decaying-ramp', 'half-sine'];
 
@@ -22,10 +22,8 @@ test('loads without errors, shows the equations, readouts and the spectrum marke
   await expect(page.locator('[data-plot="spectrum"] path.series')).toHaveCount(1);
   await expect(page.locator('[data-plot="u"] .ref-label')).toContainText('u = 1');
   const t0 = (await demoState(page)).t;
-  await page.waitForTimeout(400);
-  const s = await demoState(page);
-  expect(s.playing).toBe(true);
-  expect(s.t).toBeGreaterThan(t0);
+  await expect.poll(() => timeOf(page)).toBeGreaterThan(t0);
+  expect((await demoState(page)).playing).toBe(true);
 });
 
 test('every load shape is reachable by its link', async ({ page, log }) => {
@@ -46,7 +44,9 @@ test('the shape selector changes the force plot, the spectrum and its marker, an
   const marker = page.locator('[data-plot="spectrum"] circle.marker');
   const before = { f: await force.getAttribute('d'), s: await spectrum.getAttribute('d'), cy: Number(await marker.getAttribute('cy')) };
   await page.locator('select.word[data-key="shape"]').selectOption('half-sine');
-  expect(await force.getAttribute('d')).not.toBe(before.f);
+  await settle(page);
+  // The plots redraw on the next animation frame: wait for the force curve, not for a time.
+  await expect(force).not.toHaveAttribute('d', before.f ?? '');
   expect(await spectrum.getAttribute('d')).not.toBe(before.s);
   // Half sine at td/Tn ≈ 2: peak 1.26, well below the rectangle's 2, so the marker drops on the plot.
   expect(Number(await marker.getAttribute('cy'))).toBeGreaterThan(before.cy + 10);
@@ -54,6 +54,7 @@ test('the shape selector changes the force plot, the spectrum and its marker, an
   expect((await settledQuery(page)).get('shape')).toBe('half-sine');
   // A step has no duration: the spectrum is flat and nothing is marked.
   await page.locator('select.word[data-key="shape"]').selectOption('step');
+  await settle(page);
   await expect(page.locator('[data-plot="spectrum"] circle.marker')).toHaveCount(0);
   await expect(page.locator('[data-readout="tdOverTn"]')).toHaveText('—');
 });

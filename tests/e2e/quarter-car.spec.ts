@@ -1,8 +1,8 @@
 /**
  * The `quarter-car` page (issue: quarter-car suspension on a road and tuned vibration absorber). Runs over http
- * at a sub path and from file://.
+ * at a sub path (from disk: product.spec.ts).
  */
-import { test, expect, demoState, openDemo } from './fixtures.ts';
+import { test, expect, demoState, openDemo, settle } from './fixtures.ts';
 import type { Page } from '@playwright/test';
 
 const seriesD = (page: Page, plot: string): Promise<string[]> =>
@@ -40,6 +40,7 @@ for (const road of ['bump', 'step', 'random']) {
     const before = await plotsNow(page);
     const acc = await page.locator('[data-ride="accRms"]').textContent();
     await page.locator('select.word[data-key="road"]').selectOption(road);
+    await settle(page);
     expect((await demoState(page)).params.road).toBe(road);
     expect(await plotsNow(page)).not.toBe(before);
     await expect(page.locator('[data-ride="accRms"]')).not.toHaveText(acc ?? '');
@@ -53,7 +54,9 @@ test('the sine road again after another road restores the plots', async ({ page,
   await openDemo(page, 'quarter-car');
   const before = await plotsNow(page);
   await page.locator('select.word[data-key="road"]').selectOption('bump');
+  await settle(page);
   await page.locator('select.word[data-key="road"]').selectOption('sine');
+  await settle(page);
   expect(await plotsNow(page)).toBe(before);
 });
 
@@ -88,11 +91,12 @@ test('the FRF marker moves with Ω', async ({ page, log }) => {
   await box.fill('30');
   await box.press('Enter');
   expect((await demoState(page)).params.Omega).toBe(30);
-  const x1 = Number(await marker.getAttribute('cx'));
-  expect(x1).toBeGreaterThan(x0 + 20);
+  // The plots redraw on the next animation frame: wait for the marker, not for a time.
+  const cx = async (): Promise<number> => Number(await marker.getAttribute('cx'));
+  await expect.poll(cx).toBeGreaterThan(x0 + 20);
   await box.fill('1');
   await box.press('Enter');
-  expect(Number(await marker.getAttribute('cx'))).toBeLessThan(x0);
+  await expect.poll(cx).toBeLessThan(x0);
   // Ω = 0 has no place on a log axis: no marker.
   await box.fill('0');
   await box.press('Enter');
@@ -194,6 +198,7 @@ test('the comfort note follows the RMS acceleration', async ({ page, log }) => {
   await openDemo(page, 'quarter-car', 'road=random&roadClass=A&t=0');
   const calm = await page.locator('[data-ride="comfort"]').textContent();
   await page.locator('select.word[data-key="roadClass"]').selectOption('E');
+  await settle(page);
   await expect(page.locator('[data-ride="comfort"]')).toContainText('extremely uncomfortable');
   expect(calm).not.toContain('extremely');
 });

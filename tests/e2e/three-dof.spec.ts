@@ -1,4 +1,4 @@
-/** The `three-dof` page (issue: 2-DOF and 3-DOF chains and coupled pendulums). Runs over http and from file://. */
+/** The `three-dof` page (issue: 2-DOF and 3-DOF chains and coupled pendulums). Runs over http at a sub path (from disk: product.spec.ts). */
 import { test, expect, openDemo } from './fixtures.ts';
 import { chainTests } from './chain-checks.ts';
 

@@ -1,6 +1,7 @@
 /**
  * The energy property can fail: on models whose trajectories leak or gain a little energy (wrappers around
- * real demos, the kind of error a wrong sign or a forgotten term makes) it must find a counterexample.
+ * real demos, the kind of error a wrong sign or a forgotten term makes) it must find a counterexample (the first
+ * one ends the run: shrinking it, solve by solve, would only cost time).
  */
 import { describe, expect, it, vi } from 'vitest';
 import fc from 'fast-check';
@@ -44,14 +45,14 @@ describe('the energy property detects a leak or a gain of 1e-4', () => {
     for (const gain of [1e-4, -1e-4]) {
       it(`${id}, velocities × (1 ${gain > 0 ? '+' : '−'} 1e-4·t/tEnd), undamped`, () => {
         const model = tampered(id, channels, gain);
-        expect(() => fc.assert(energyProperty(model, energyHooks[id], true), { numRuns: 50, seed: 1, maxSkipsPerRun: 1000, includeErrorInReport: true }))
+        expect(() => fc.assert(energyProperty(model, energyHooks[id], true), { numRuns: 50, seed: 1, maxSkipsPerRun: 1000, includeErrorInReport: true, endOnFailure: true }))
           .toThrow(/energy not conserved/);
       });
     }
   }
   it('free, a sudden gain of 1 % under damping', () => {
     const model = tampered('free', ['v'], 1e-2, true);
-    expect(() => fc.assert(energyProperty(model, energyHooks.free, false), { numRuns: 100, seed: 1, maxSkipsPerRun: 1000, includeErrorInReport: true }))
+    expect(() => fc.assert(energyProperty(model, energyHooks.free, false), { numRuns: 100, seed: 1, maxSkipsPerRun: 1000, includeErrorInReport: true, endOnFailure: true }))
       .toThrow(/damped energy increases/);
   });
 });

@@ -7,6 +7,7 @@ import { resolveParams } from '../../core/resolve.ts';
 import { runSim } from '../../cli/sim.ts';
 import { absorberFrequencies, denHartogOptimum, denHartogParams } from '../../models/absorber.ts';
 import { loadReference, sharedPath } from '../../../tests/support/shared-dir.ts';
+import { expectHeld, seriesError } from '../../../tests/support/reference-fixture.ts';
 
 /** Reference J: the undamped absorber (F the force amplitude) driven from rest. */
 interface AbsorberReference {
@@ -21,6 +22,8 @@ interface AbsorberReference {
 }
 
 const ref = loadReference<AbsorberReference>('J_tuned_absorber.json');
+/** e per case (worst of x1, x2), about ten times what the integrator achieves at rtol 1e-10; observed: J1 9.7e-10, J2 6.2e-10. */
+const BOUND: Record<string, number> = { J1: 1e-8, J2: 7e-9 };
 const spec = readFileSync(sharedPath('spec', 'demos.md'), 'utf8');
 const section = spec.slice(spec.indexOf('## absorber'));
 const rows = section.split('\n').filter((l) => /^\| \w/.test(l) && !l.startsWith('| key')).map((l) => l.split('|').slice(1, -1).map((c) => c.trim()));
@@ -75,23 +78,17 @@ describe('absorber definition against the spec', () => {
     expect(d.values.frf.X2[100]).toBeNull();
     expect(d.values.frf.X1.filter((x) => x === null).length).toBe(1);
     expect(d.values.frf.X1.every((x) => x === null || Number.isFinite(x))).toBe(true);
-    expect(d.notes.some((n) => n.includes('null'))).toBe(true);
+    expect(d.notes.some((n) => n.includes('has no value'))).toBe(true);
   });
 });
 
 describe('absorber time histories (reference J)', () => {
   for (const c of ref.cases) {
-    it(`${c.id} (${c.label}): x1, x2 within e ≤ 1e-6`, () => {
+    it(`${c.id} (${c.label}): x1, x2 held at their bound`, () => {
       const P = c.parameters;
       const traj = absorber.solve(withP({ m1: P.m1, k1: P.k1, mu: P.mu, k2: P.k2, c2: 0, F0: P.F, Omega: P.Omega_rad_s, tEnd: c.time.t1 }));
       expect(traj.truncated).toBe(false);
-      for (const ch of ['x1', 'x2']) {
-        const r = c.values[ch];
-        const peak = Math.max(...r.map(Math.abs));
-        let worst = 0;
-        c.t.forEach((t, i) => { worst = Math.max(worst, Math.abs(traj.at(t)[ch] - r[i])); });
-        expect(worst / peak).toBeLessThan(1e-6);
-      }
+      expectHeld(Math.max(...['x1', 'x2'].map((ch) => seriesError(traj, c.t, c.values[ch], ch))), BOUND, c.id, 'x1, x2');
       expect(traj.at(2.5).F).toBeCloseTo(P.F * Math.sin(P.Omega_rad_s * 2.5), 13);
     });
   }

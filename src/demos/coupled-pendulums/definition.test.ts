@@ -2,7 +2,7 @@ import { describe, it, expect } from 'vitest';
 import { defaults } from '../../core/param.ts';
 import { resolveParams } from '../../core/resolve.ts';
 import { sampleGrid } from '../../core/trajectory.ts';
-import { loadReference, seriesError } from '../../../tests/support/reference-fixture.ts';
+import { expectHeld, loadReference, seriesError } from '../../../tests/support/reference-fixture.ts';
 import { coupledPendulums as demo, type CoupledPendulumsParams } from './definition.ts';
 import { applyLimits } from '../../core/cross-key-limits.ts';
 
@@ -17,6 +17,13 @@ interface HCase {
   nonlinear: Variant[];
 }
 const cases = loadReference<{ cases: HCase[] }>('H_coupled_pendulums.json').cases;
+/**
+ * e per case (worst of θ1, θ2), linear and nonlinear (full geometry, by amplitude), about ten times what the
+ * integrator achieves at rtol 1e-10 (reference-fixture.ts); observed: H1 7.4e-10, H3 7.2e-10, H1 at 0.1 rad 7.5e-10, H1 at 0.5 rad 1.3e-9, H3 at 0.1 rad 7.2e-10, H3 at 0.5 rad 1.1e-9.
+ */
+const BOUND: Record<string, number> = {
+  H1: 8e-9, H3: 8e-9, 'H1 at 0.1 rad': 8e-9, 'H1 at 0.5 rad': 2e-8, 'H3 at 0.1 rad': 8e-9, 'H3 at 0.5 rad': 2e-8,
+};
 const base: CoupledPendulumsParams = defaults(demo.params);
 
 function paramsOf(c: HCase, model: CoupledPendulumsParams['model'], theta0: number[], tEnd: number): CoupledPendulumsParams {
@@ -35,11 +42,12 @@ describe('coupled-pendulums: interface', () => {
     expect(byId).toEqual({
       'in-phase': { theta10: 0.1, theta20: 0.1 },
       'out-of-phase': { theta10: 0.1, theta20: -0.1 },
-      beats: { theta10: 0, theta20: 0.1, k: 0.1 },
+      // Beats also sets the bobs, the geometry and g (all that sets the beat period) and a tEnd showing a whole beat.
+      beats: { m1: 1, m2: 1, k: 0.1, L: 9, a: 6, g: 9.81, theta10: 0, theta20: 0.1, tEnd: 160 },
     });
     for (const p of Object.values(byId)) expect(resolveParams(demo, Object.entries(p)).errors).toEqual([]);
     // The beats preset's spring is weak: k ≪ m g L / a² at the default masses and geometry.
-    expect(0.1).toBeLessThan(0.1 * (base.m1 * base.g * base.L) / base.a ** 2);
+    expect(byId.beats.k as number).toBeLessThan(0.1 * (base.m1 * base.g * base.L) / base.a ** 2);
   });
 
   it('a ≤ L: clamped with a notice from a page or URL, refused by the CLI and the embed API, a ≤ L left alone', () => {
@@ -80,19 +88,17 @@ describe('coupled-pendulums against the reference (g = 9.8)', () => {
     expect(Math.abs(d.Tbeat! - T) / T).toBeLessThan(1e-10);
   });
 
-  it.each(cases)('$id linear: θ1, θ2 to e ≤ 1e-6', (c) => {
+  it.each(cases)('$id linear: θ1, θ2 held at their bound', (c) => {
     const traj = demo.solve(paramsOf(c, 'linear', c.initial_conditions.theta0, c.t[c.t.length - 1]));
     expect(traj.truncated).toBe(false);
-    expect(seriesError(traj, c.t, c.values.theta1, 'theta1')).toBeLessThan(1e-6);
-    expect(seriesError(traj, c.t, c.values.theta2, 'theta2')).toBeLessThan(1e-6);
+    expectHeld(Math.max(seriesError(traj, c.t, c.values.theta1, 'theta1'), seriesError(traj, c.t, c.values.theta2, 'theta2')), BOUND, c.id, 'θ1, θ2');
   });
 
   const nonlinear = cases.flatMap((c) => c.nonlinear.filter((v) => v.variant === 'full_geometry').map((v) => ({ c, v, label: `${c.id} at ${v.amplitude_rad} rad` })));
-  it.each(nonlinear)('$label, nonlinear (full_geometry): θ1, θ2 to e ≤ 1e-6', ({ c, v }) => {
+  it.each(nonlinear)('$label, nonlinear (full_geometry): θ1, θ2 held at their bound', ({ c, v, label }) => {
     const traj = demo.solve(paramsOf(c, 'nonlinear', v.theta0, v.t[v.t.length - 1]));
     expect(traj.truncated).toBe(false);
-    expect(seriesError(traj, v.t, v.theta1, 'theta1')).toBeLessThan(1e-6);
-    expect(seriesError(traj, v.t, v.theta2, 'theta2')).toBeLessThan(1e-6);
+    expectHeld(Math.max(seriesError(traj, v.t, v.theta1, 'theta1'), seriesError(traj, v.t, v.theta2, 'theta2')), BOUND, label, 'θ1, θ2');
   });
 });
 

@@ -5,6 +5,7 @@ import type { ParamsOfDemo } from '../../core/demo-model.ts';
 import { defaults } from '../../core/param.ts';
 import { sampleGrid } from '../../core/trajectory.ts';
 import { PULSE_SHAPES, type PulseShape } from '../../models/pulse-load.ts';
+import { expectHeld, specError } from '../../../tests/support/reference-fixture.ts';
 
 type PulseParams = ParamsOfDemo<typeof pulse>;
 
@@ -20,14 +21,15 @@ interface BCase {
 const ref = loadReference<{ cases: BCase[] }>('B_sdof_forced.json');
 const SHAPE: Record<string, PulseShape> = { step: 'step', rect: 'rectangular', ramp: 'ramp', tri_decay: 'decaying-ramp', tri_sym: 'triangular' };
 
-function specError(ours: number[], refv: number[]): number {
-  let worst = 0, peak = 0;
-  for (let i = 0; i < refv.length; i++) {
-    worst = Math.max(worst, Math.abs(ours[i] - refv[i]));
-    peak = Math.max(peak, Math.abs(refv[i]));
-  }
-  return worst / Math.max(peak, 1e-12);
-}
+/**
+ * e of u (= x/(F0/k), and x with it) per case, about ten times what the integrator achieves at rtol 1e-10
+ * (reference-fixture.ts); observed: B1 4.3e-10, B3 5.6e-10, B4 4.3e-11, B5 9.1e-11, B8 4.4e-11, B9 6.9e-11,
+ * B10 2.0e-11, B11 6.8e-11, B13 3.7e-10, B14 3.3e-11, B16 4.0e-11, B17 4.6e-10, B20 4.0e-11.
+ */
+const BOUND: Record<string, number> = {
+  B1: 5e-9, B3: 6e-9, B4: 5e-10, B5: 1e-9, B8: 5e-10, B9: 7e-10, B10: 2e-10,
+  B11: 7e-10, B13: 4e-9, B14: 4e-10, B16: 4e-10, B17: 5e-9, B20: 5e-10,
+};
 
 /** The reference's conventions on the spec's keys: the original's ramp and decaying ramp have F0 = td. */
 function paramsOf(c: BCase): PulseParams {
@@ -42,16 +44,17 @@ function paramsOf(c: BCase): PulseParams {
 
 describe('pulse definition against B_sdof_forced.json', () => {
   for (const c of ref.cases) {
-    it(`${c.id} (${c.label}): u, F within e ≤ 1e-6, derived values to 1e-9`, () => {
+    it(`${c.id} (${c.label}): u, x held at their bound, F exact, derived values to 1e-9`, () => {
       const p = paramsOf(c);
       const traj = pulse.solve(p);
       expect(traj.truncated).toBe(false);
       const g = sampleGrid(traj, c.time.dt, c.time.t1);
       expect(g.t.length).toBe(c.t.length);
-      expect(specError(g.series.u, c.values.x_norm)).toBeLessThan(1e-6);
-      expect(specError(g.series.F, c.values.F)).toBeLessThan(1e-12);
       const xs = p.F0 / p.k;
-      expect(specError(g.series.x, c.values.x_norm.map((u) => u * xs))).toBeLessThan(1e-6);
+      const e = Math.max(specError(g.series.u, c.values.x_norm), specError(g.series.x, c.values.x_norm.map((u) => u * xs)));
+      expectHeld(e, BOUND, c.id, 'u, x');
+      // The load is the formula itself at the grid times: only the reference's 14 printed digits differ.
+      expect(specError(g.series.F, c.values.F)).toBeLessThan(1e-12);
 
       const d = pulse.derive(p).values;
       const rel = (a: number | null, b: number) => (a === null ? Infinity : Math.abs(a / b - 1));

@@ -8,6 +8,7 @@ import { sampleGrid } from '../../core/trajectory.ts';
 import { runSim } from '../../cli/sim.ts';
 import { firstLiftoff, quarterCarFrequencies, rmsOf, rmsOfSeries, staticTireDeflection } from '../../models/quarter-car.ts';
 import { loadReference, sharedPath } from '../../../tests/support/shared-dir.ts';
+import { expectHeld, seriesError } from '../../../tests/support/reference-fixture.ts';
 
 /** Reference I: the spec's quarter car (m1 body, m2 wheel, k1 suspension, k2 tire, b damper) on a sine road. */
 interface QuarterCarReference {
@@ -23,6 +24,8 @@ interface QuarterCarReference {
 }
 
 const ref = loadReference<QuarterCarReference>('I_quarter_car.json');
+/** e per case (worst of body, wheel, bodyAcc), about ten times what the integrator achieves at rtol 1e-10; observed: I1 1.5e-10, I2 1.4e-10, I4 4.6e-11. */
+const BOUND: Record<string, number> = { I1: 2e-9, I2: 2e-9, I4: 5e-10 };
 const spec = readFileSync(sharedPath('spec', 'demos.md'), 'utf8');
 const section = spec.slice(spec.indexOf('## quarter-car'), spec.indexOf('## absorber'));
 const rows = section.split('\n').filter((l) => /^\| `?\w/.test(l) && !l.startsWith('| key')).map((l) => l.split('|').slice(1, -1).map((c) => c.trim()));
@@ -75,17 +78,12 @@ describe('quarter-car definition against the spec', () => {
 
 describe('quarter-car time histories (reference I, Z = 1 m sine road)', () => {
   for (const c of ref.cases) {
-    it(`${c.id} (${c.label}): body, wheel, bodyAcc within e ≤ 1e-6`, () => {
+    it(`${c.id} (${c.label}): body, wheel, bodyAcc held at their bound`, () => {
       const P = c.parameters;
       const traj = quarterCar.solve(withP({ mBody: P.m1, mWheel: P.m2, kSusp: P.k1, kTire: P.k2, cSusp: P.b, road: 'sine', Z: P.Z, Omega: P.Omega_rad_s, tEnd: c.time.t1 }));
       expect(traj.truncated).toBe(false);
-      for (const [ours, theirs] of [['body', 'y'], ['wheel', 'x'], ['bodyAcc', 'y_ddot']]) {
-        const r = c.values[theirs];
-        const peak = Math.max(...r.map(Math.abs));
-        let worst = 0;
-        c.t.forEach((t, i) => { worst = Math.max(worst, Math.abs(traj.at(t)[ours] - r[i])); });
-        expect(worst / peak).toBeLessThan(1e-6);
-      }
+      const e = Math.max(...[['body', 'y'], ['wheel', 'x'], ['bodyAcc', 'y_ddot']].map(([ours, theirs]) => seriesError(traj, c.t, c.values[theirs], ours)));
+      expectHeld(e, BOUND, c.id, 'body, wheel, bodyAcc');
       const f = traj.at(7.3);
       expect(f.road).toBeCloseTo(P.Z * Math.sin(P.Omega_rad_s * 7.3), 14);
       expect(f.suspTravel).toBe(f.body - f.wheel);

@@ -5,7 +5,7 @@ import { sampleGrid } from '../../core/trajectory.ts';
 import { chainEnergy, chainMatrices } from '../../models/chain.ts';
 import { modalCoordinates } from '../../models/modal.ts';
 import { chainModalOf, chainParamsOf, modeStartParams, type ChainDemoParams, type ChainDerived, type ChainKey } from './dof-chain-definition.ts';
-import { loadReference, seriesError } from '../../../tests/support/reference-fixture.ts';
+import { expectHeld, loadReference, seriesError } from '../../../tests/support/reference-fixture.ts';
 import { twoDof } from '../two-dof/definition.ts';
 import { threeDof } from '../three-dof/definition.ts';
 
@@ -17,6 +17,12 @@ interface ChainCase {
   values: Record<string, number[]>;
   derived: { undamped_modes: { omega_rad_s: number; f_Hz: number; shape_largest_entry_1: number[] }[] };
 }
+
+/**
+ * e per case (worst channel of x1…xn, v1…vn), about ten times what the integrator achieves at rtol 1e-10
+ * (reference-fixture.ts); observed: F1 8.3e-10, G1 8.3e-10.
+ */
+const BOUND: Record<string, number> = { F1: 9e-9, G1: 9e-9 };
 
 /** A chain demo of masses I, as defineDemo(chainDefinition(…)) returns it. */
 type ChainDemo<I extends number> = TimeDemo<ChainDemoParams<I>, ChainDerived> & { params: readonly NumberParam<ChainKey<I>>[] };
@@ -69,13 +75,14 @@ function chainTests<I extends number>(demo: ChainDemo<I>, masses: readonly I[], 
         m.shape_largest_entry_1.forEach((x, i) => expect(Math.abs(modes[r][i] - x)).toBeLessThan(1e-9));
       });
     });
-    it.each(cases)('$id: every channel to e ≤ 1e-6', (c) => {
+    it.each(cases)('$id: every channel held at its bound', (c) => {
       const traj = demo.solve(paramsOf(c, masses, base));
       expect(traj.truncated).toBe(false);
+      let e = 0;
       for (let i = 1; i <= count; i++) {
-        expect(seriesError(traj, c.t, c.values[`x${i}`], `x${i}`)).toBeLessThan(1e-6);
-        expect(seriesError(traj, c.t, c.values[`x${i}_dot`], `v${i}`)).toBeLessThan(1e-6);
+        e = Math.max(e, seriesError(traj, c.t, c.values[`x${i}`], `x${i}`), seriesError(traj, c.t, c.values[`x${i}_dot`], `v${i}`));
       }
+      expectHeld(e, BOUND, c.id, 'x, v');
     });
   });
 
