@@ -18,6 +18,19 @@ export interface TryThis {
   params: Readonly<Record<string, number | string>>;
 }
 
+/**
+ * The instructor note's ready assignment: the setting its link opens with, what the link locks (the keys the
+ * assignment holds fixed) and what the students are asked to vary (never locked). Every key is a parameter key.
+ */
+export interface Assignment {
+  /** The setting the link opens with (keys not given keep their defaults). */
+  params: Readonly<Record<string, number | string>>;
+  /** The keys the assignment holds fixed: the link locks exactly these. */
+  fixed: readonly string[];
+  /** The keys the students vary to answer it: never locked. */
+  varies: readonly string[];
+}
+
 export interface DemoText {
   /** One line for the gallery card and the page's description. */
   summary: string;
@@ -32,6 +45,8 @@ export interface DemoText {
   tryThis?: readonly TryThis[];
   /** Instructor note: learning goals and a suggested assignment (HTML). */
   instructor?: string;
+  /** The note's assignment, from which its link is built (required with `instructor`: a unit test checks it). */
+  assignment?: Assignment;
   /** The gallery card's line drawing: inner SVG of a 120×80 box (src/demos/<id>/card.ts). */
   card: string;
 }

@@ -108,6 +108,7 @@ export function mountDemo(view: AnyView): DemoHandle {
     units: () => units,
     showClock: (t, tEnd) => bar.show(t, tEnd, clock.playing()),
     setRange: (tEnd) => bar.setRange(tEnd),
+    setRate: (p, d) => bar.setRate(view.playbackRate?.(p, d) ?? 1),
     describe: (p, d) => describe(describeState(model, p, d)),
   };
 

@@ -3,9 +3,9 @@ import { msg } from '../core/i18n/messages.ts';
 import type { DemoModel } from '../core/demo-model.ts';
 import type { Params } from '../core/param.ts';
 import { h } from '../dom/html.ts';
-import { defaults } from '../core/param.ts';
-import { serializeQuery } from '../core/query.ts';
 import { lockedKeysOf } from '../core/locks.ts';
+import { assignmentLink } from '../core/assignment.ts';
+import { symbolEl } from '../ui/symbol.ts';
 
 /** Returned: refresh the prompts' buttons for the current parameters (a button that would move a locked key is disabled). */
 export function teachingPanel(container: HTMLElement, model: DemoModel, setParams: (p: Params) => void, instructorHtml: string | null, locked: readonly string[] = []): (p: Params) => void {
@@ -28,7 +28,12 @@ export function teachingPanel(container: HTMLElement, model: DemoModel, setParam
       const d = h('details', { class: 'instructor' }, h('summary', {}, msg.forInstructors));
       d.append(tpl.content.cloneNode(true));
       const link = assignmentLink(model);
-      if (link) d.append(h('p', { class: 'assignment-link' }, msg.assignmentLink, ' ', h('a', { href: link.href, 'data-assignment': '' }, link.text), ` ${msg.assignmentHint}`));
+      if (link) {
+        d.append(h('p', { class: 'assignment-link' },
+          `${msg.assignmentLocks} `, ...(link.lock.length ? names(model, link.lock) : [msg.assignmentLocksNothing]),
+          `; ${msg.assignmentVaries} `, ...names(model, link.varies), '): ',
+          h('a', { href: link.href, 'data-assignment': '' }, link.href), ` ${msg.assignmentHint}`));
+      }
       container.append(d);
     }
   }
@@ -41,15 +46,11 @@ export function teachingPanel(container: HTMLElement, model: DemoModel, setParam
   };
 }
 
-/**
- * A ready assignment: the first "Try this" setting with its parameters locked, as a relative link (it works on a
- * host, in an LMS file area and from the unzipped folder alike); the Embed button turns it into iframe code.
- */
-function assignmentLink(model: DemoModel): { href: string; text: string } | null {
-  const first = model.text?.tryThis?.[0];
-  if (!first) return null;
-  const keys = Object.keys(first.params).filter((k) => model.params.some((d) => d.key === k));
-  if (!keys.length) return null;
-  const q = serializeQuery(model, { params: { ...defaults(model.params), ...first.params }, t: null, embed: true, lock: keys, hideControls: false, options: {} });
-  return { href: `${model.id}.html?${q}`, text: `${model.id}.html?${q}` };
+/** Parameters as the page names them, comma-separated: a number by its symbol (ζ, m<sub>b</sub>), a word by its label. */
+function names(model: DemoModel, keys: readonly string[]): (Node | string)[] {
+  return keys.flatMap((k, i) => {
+    const d = model.params.find((p) => p.key === k);
+    const name = !d ? k : d.kind === 'number' ? symbolEl(d.symbol) : /^[A-Z][a-z]/.test(d.label) ? d.label[0].toLowerCase() + d.label.slice(1) : d.label;
+    return i ? [', ', name] : [name];
+  });
 }

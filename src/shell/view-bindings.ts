@@ -27,6 +27,8 @@ export interface BoundViews {
   /** The transport's range and time display. */
   showClock(t: number, tEnd: number): void;
   setRange(tEnd: number): void;
+  /** The clock's playback rate for these parameters (the transport labels a clock that is not real time). */
+  setRate(p: Params, d: Derived): void;
   describe(p: Params, d: Derived): void;
 }
 
@@ -59,6 +61,7 @@ export function recompute(model: AnyDemo, v: BoundViews, p: Params, t: number): 
   for (const panel of v.panels) panel.update(p, derived, traj);
   performance.mark('vl:panels');
   v.setRange(traj.tEnd);
+  v.setRate(p, derived);
   const tc = Math.min(t, traj.tReached);
   const s: Solved = { derived, traj, sampled, frame: traj.at(tc), t: tc };
   redrawPlots(v, p, s);

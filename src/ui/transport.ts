@@ -1,4 +1,8 @@
-/** The time controls: play/pause, step, speed (0.25×–4×), loop, and a draggable time slider with a readout. */
+/**
+ * The time controls: play/pause, step, speed (0.25×–4×), loop, and a draggable time slider with a readout. A page
+ * whose clock is not real time (its view's playbackRate ≠ 1) says so beside the readout, with the true factor at
+ * the chosen speed: "time runs 4× faster than real".
+ */
 import { msg } from '../core/i18n/messages.ts';
 import { formatValue } from '../core/format.ts';
 import { h, uid } from '../dom/html.ts';
@@ -19,6 +23,8 @@ export interface Transport {
   setRange(tEnd: number): void;
   setSpeed(s: number): void;
   setLoop(on: boolean): void;
+  /** Simulated seconds per wall second at 1× (the view's playbackRate): labels the clock when it is not 1. */
+  setRate(rate: number): void;
 }
 
 export const SPEEDS = [0.25, 0.5, 1, 2, 4] as const;
@@ -38,17 +44,25 @@ export function transport(handlers: TransportHandlers): Transport {
   loop.checked = true;
   const scrub = h('input', { type: 'range', id, min: 0, max: SCRUB_STEPS, step: 1, value: 0, class: 'scrubber', 'aria-label': msg.time, 'data-action': 'scrub' });
   const readout = h('output', { class: 'time-readout', for: id, 'aria-live': 'off' }, 't = 0 s');
+  const rateNote = h('span', { class: 'time-rate', 'data-rate': '', hidden: true });
   let tEnd = 1;
+  let rate = 1;
+  const showRate = (): void => {
+    const text = rateText(rate, Number(speed.value));
+    if (rateNote.textContent !== text) rateNote.textContent = text;
+    rateNote.hidden = text === '';
+  };
   play.addEventListener('click', () => handlers.togglePlay());
   back.addEventListener('click', () => handlers.step(-1));
   fwd.addEventListener('click', () => handlers.step(1));
   reset.addEventListener('click', () => handlers.reset());
-  speed.addEventListener('change', () => handlers.setSpeed(Number(speed.value)));
+  speed.addEventListener('change', () => { showRate(); handlers.setSpeed(Number(speed.value)); });
   loop.addEventListener('change', () => handlers.setLoop(loop.checked));
   scrub.addEventListener('input', () => handlers.seek((Number(scrub.value) / SCRUB_STEPS) * tEnd));
   const el = h('div', { class: 'transport-bar', role: 'group', 'aria-label': msg.timeControls },
     h('div', { class: 'transport-buttons' }, reset, back, play, fwd),
     h('div', { class: 'transport-scrub' }, scrub, readout),
+    rateNote,
     h('div', { class: 'transport-options' },
       speed,
       h('label', { for: loopId, class: 'loop-label' }, loop, ` ${msg.loop}`)));
@@ -64,9 +78,22 @@ export function transport(handlers: TransportHandlers): Transport {
       play.setAttribute('aria-pressed', String(playing));
     },
     setRange(end) { tEnd = end; },
-    setSpeed(s) { speed.value = String(s); },
+    setSpeed(s) { speed.value = String(s); showRate(); },
     setLoop(on) { loop.checked = on; },
+    setRate(r) { rate = Number.isFinite(r) && r > 0 ? r : 1; showRate(); },
   };
+}
+
+/**
+ * The clock's label for a page that is not in real time ("" when it is, at 1×): the factor between the
+ * animation and true time at the chosen speed, "time runs 4× faster than real", "time runs 310× slower than real".
+ * At 1× a page in real time needs none (the menu says the factor); a page that is not keeps its label at every speed.
+ */
+export function rateText(rate: number, speed = 1): string {
+  if (Math.abs(rate - 1) < 1e-9) return '';
+  const f = rate * speed;
+  if (Math.abs(f - 1) < 1e-9) return `at ${formatValue(speed, 3)}× time runs as fast as real`;
+  return f > 1 ? `time runs ${formatValue(f, 3)}× faster than real` : `time runs ${formatValue(1 / f, 3)}× slower than real`;
 }
 
 /** The scrubber time with the digits its duration needs: "1.23 s", "45.6 s", "1.21 ms" for a beam's period. */

@@ -1,5 +1,5 @@
-/** The `beam` page end to end (issue: "Demo: Euler–Bernoulli beam modes"). Runs over http and from file://. */
-import { test, expect, demoState, openDemo } from './fixtures.ts';
+/** The `beam` page end to end (issue: "Demo: Euler–Bernoulli beam modes"). Runs over http at a sub path (from disk: product.spec.ts). */
+import { test, expect, demoState, openDemo, settle } from './fixtures.ts';
 import type { Page } from '@playwright/test';
 
 /** The deflected beam's path as points [x, y] (px, y down). */
@@ -33,10 +33,11 @@ test('loads without console errors: scene, table, plots, equations; playing adva
   const f1 = (1.8751040687 ** 2 / (2 * Math.PI)) * Math.sqrt((200e9 * 4.1667e-9) / (7850 * 5e-4));
   expect(Math.abs(await cell(page, 1, 'f') / f1 - 1)).toBeLessThan(1e-9);
   // At 1× one period takes about 1.5 s of wall time (true time, slowed 12×): about 0.67 periods per wall second.
+  // Measured over 40 animation frames, whatever their length.
   const rate = await page.evaluate(async () => {
     const h = window.vibrationLab!;
     const a = { t: h.state().t, w: performance.now() };
-    await new Promise((r) => setTimeout(r, 700));
+    await new Promise<void>((done) => { let n = 40; const f = (): void => { if (--n <= 0) done(); else requestAnimationFrame(f); }; requestAnimationFrame(f); });
     const s = h.state();
     const b = { t: s.t, w: performance.now() };
     const tEnd = 3 * (s.derived.values.Tn as number);
@@ -44,8 +45,9 @@ test('loads without console errors: scene, table, plots, equations; playing adva
     return { playing: s.playing, periodsPerSecond: dt / (s.derived.values.Tn as number) / ((b.w - a.w) / 1000) };
   });
   expect(rate.playing).toBe(true);
-  // Never faster than 1/1.5 s (a loaded machine drops frames and only runs slower).
-  expect(rate.periodsPerSecond).toBeGreaterThan(0.2);
+  // Never faster than 1/1.5 s; a loaded machine drops frames (the clock takes at most 0.1 s a frame) and only
+  // runs slower, so below that only "it moves" holds on any machine.
+  expect(rate.periodsPerSecond).toBeGreaterThan(0);
   expect(rate.periodsPerSecond).toBeLessThan(0.8);
   await expect(page.locator('.beam-caption')).toContainText('T₁ = 123 ms');
   await expect(page.locator('.beam-caption-2')).toContainText('slowed 12×');
@@ -68,6 +70,7 @@ test('switching the end conditions changes the supports and the shape', async ({
   let prev = before.pts;
   for (const [bc, want] of cases) {
     await page.locator('select.word[data-key="bc"]').selectOption(bc);
+    await settle(page);
     expect(await supports(page)).toEqual(want);
     const pts = await beamPoints(page);
     expect(pts.map((p) => p.join()).join()).not.toBe(prev.map((p) => p.join()).join());
@@ -92,12 +95,14 @@ test('the table updates with E and L: f scales as √E and 1/L²', async ({ page
   const E = page.locator('input.num[data-key="E"]');
   await E.fill('50e9');
   await E.press('Enter');
+  await settle(page);
   const fE = await Promise.all([1, 2, 8].map((n) => cell(page, n, 'f')));
   fE.forEach((f, i) => expect(f / f0[i]).toBeCloseTo(0.5, 12));
   expect(await page.locator('[data-mode-table] [data-row="2"] [data-col="f"]').innerText()).not.toBe(text0);
   const L = page.locator('input.num[data-key="L"]');
   await L.fill('2');
   await L.press('Enter');
+  await settle(page);
   const fL = await Promise.all([1, 2, 8].map((n) => cell(page, n, 'f')));
   fL.forEach((f, i) => expect(f / fE[i]).toBeCloseTo(0.25, 12));
   expect(await cell(page, 8, 'ratio')).toBeCloseTo(64, 9);
@@ -127,6 +132,7 @@ test('changing the mode changes the node count (n − 1; free–free n + 1) and 
   expect((await demoState(page)).params.mode).toBe(6);
   expect(await count()).toBe(5);
   await page.locator('select.word[data-key="bc"]').selectOption('free-free');
+  await settle(page);
   expect(await count()).toBe(7);
   await expect(page.locator('.beam-node-label').first()).toHaveText(/^0\.\d{3}$/);
 });
@@ -189,6 +195,7 @@ test('free–free: the rigid-body note and its switch add the translation and ro
   await openDemo(page, 'beam', 't=0');
   await expect(page.locator('[data-panel="rigid"]')).toBeHidden();
   await page.locator('select.word[data-key="bc"]').selectOption('free-free');
+  await settle(page);
   const panel = page.locator('[data-panel="rigid"]');
   await expect(panel).toBeVisible();
   await expect(panel).toContainText('ω = 0');
@@ -198,6 +205,7 @@ test('free–free: the rigid-body note and its switch add the translation and ro
   await expect(page.locator('[data-plot="overlay"] path.series')).toHaveCount(6);
   await expect.poll(async () => (await query(page)).get('rigid')).toBe('show');
   await page.locator('select.word[data-key="bc"]').selectOption('clamped-clamped');
+  await settle(page);
   await expect(panel).toBeHidden();
   await expect(page.locator('[data-plot="overlay"] path.series')).toHaveCount(4);
 });
@@ -222,4 +230,22 @@ test('the rectangular-section helper sets A = bh and I = bh³/12; f scales with 
   // A preset reads back as its rectangle (timber joist 50 × 100 mm).
   await page.locator('[data-preset="timber"]').click();
   await expect(page.locator('input[data-section="h"]')).toHaveValue('100');
+});
+
+test('typed boxes show the whole value (E = 200e9, I = 4.1667e-9) at desktop and phone widths; the clock says it is slowed', async ({ page, log }) => {
+  void log;
+  for (const width of [1280, 390]) {
+    await page.setViewportSize({ width, height: 844 });
+    await openDemo(page, 'beam');
+    const E = page.locator('input.num[data-key="E"]');
+    await expect(E).toHaveValue('200e9');
+    await expect(page.locator('input.num[data-key="I"]')).toHaveValue('4.1667e-9');
+    // Nothing cut off: every number box's text fits inside it.
+    const clipped = await page.locator('input.num').evaluateAll((els) => (els as HTMLInputElement[])
+      .filter((el) => el.offsetParent !== null && el.scrollWidth > el.clientWidth + 1).map((el) => `${el.dataset.key}=${el.value}`));
+    expect(clipped, `width ${width}`).toEqual([]);
+    await expect(page.locator('.transport-bar [data-rate]')).toHaveText(/^time runs \d+(\.\d+)?× slower than real$/);
+  }
+  // The readout symbol is β subscript n, times L.
+  expect(await page.locator('[data-readout="betaLn"]').evaluate((el) => el.closest('.readout')?.querySelector('.symbol')?.innerHTML)).toBe('β<sub>n</sub>L');
 });

@@ -1,5 +1,5 @@
-/** The `coupled-pendulums` page (issue: 2-DOF and 3-DOF chains and coupled pendulums). Runs over http and from file://. */
-import { test, expect, demoState, openDemo, settledQuery } from './fixtures.ts';
+/** The `coupled-pendulums` page (issue: 2-DOF and 3-DOF chains and coupled pendulums). Runs over http at a sub path (from disk: product.spec.ts). */
+import { test, expect, demoState, openDemo, settledQuery, settle } from './fixtures.ts';
 import type { Page } from '@playwright/test';
 
 type Frame = Record<string, number>;
@@ -87,6 +87,7 @@ test('the model word switches to the nonlinear equations and the page says the s
   const path = page.locator('[data-plot="theta"] path.series').first();
   const before = await path.getAttribute('d');
   await page.locator('select.word[data-key="model"]').selectOption('nonlinear');
+  await settle(page);
   expect((await demoState(page)).params.model).toBe('nonlinear');
   expect(await path.getAttribute('d')).not.toBe(before);
   await expect(page.locator('#scene')).toContainText('horizontal');
@@ -150,4 +151,38 @@ test('bobs are sized by mass, and a > L is clamped with a notice', async ({ page
   await box.press('Enter');
   expect((await demoState(page)).params.a).toBe(9);
   await expect(page.locator('#notices')).toContainText('a must be at most L');
+});
+
+test('the clock says it runs faster than real time, with the true factor; the page says how long a whole beat takes', async ({ page, log }) => {
+  void log;
+  await openDemo(page, 'coupled-pendulums');
+  // playbackRate = max(1, tEnd/40): 2 at the default 80 s.
+  const rate = page.locator('.transport-bar [data-rate]');
+  await expect(rate).toBeVisible();
+  await expect(rate).toHaveText('time runs 2× faster than real');
+  await page.locator('select.speed').selectOption('2');
+  await expect(rate).toHaveText('time runs 4× faster than real');
+  await page.locator('select.speed').selectOption('1');
+  // The spec's default 80 s shows about half a beat, and the panel says so.
+  await expect(page.locator('[data-beats="run"]')).toHaveText(/A whole beat takes 150\.5 s; this 80 s run shows 0\.53 of one/);
+  // The beats preset runs a whole beat (and the clock label follows the longer run).
+  await page.locator('[data-preset="beats"]').click();
+  expect((await demoState(page)).params.tEnd).toBe(160);
+  await expect(page.locator('[data-beats="run"]')).toHaveText('A whole beat takes 150.5 s; this 160 s run shows 1.1 beats.');
+  await expect(rate).toHaveText('time runs 4× faster than real');
+});
+
+test('the assignment link locks the pendulums and the start, not the k students vary', async ({ page, log }) => {
+  void log;
+  await openDemo(page, 'coupled-pendulums');
+  await page.locator('details.instructor summary').click();
+  const href = (await page.locator('a[data-assignment]').getAttribute('href'))!;
+  const lock = new URL(href, 'http://x/').searchParams.get('lock')!.split(',');
+  expect(lock).not.toContain('k');
+  expect(lock).not.toContain('tEnd');
+  await page.locator('a[data-assignment]').click();
+  await page.waitForFunction(() => window.vibrationLab !== undefined);
+  await expect(page.locator('input.slider[data-key="k"]')).toBeEnabled();
+  await expect(page.locator('input.slider[data-key="L"]')).toBeDisabled();
+  expect((await demoState(page)).params.tEnd).toBe(160);
 });

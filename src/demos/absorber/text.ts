@@ -65,6 +65,7 @@ export const absorberText: DemoText = {
       params: { ...TUNED, mu: 0.5, k2: 100 },
     },
   ],
+  assignment: { params: { m1: 1, k1: 200, mu: 0.1, F0: 10, c2: 0 }, fixed: ['m1', 'k1', 'mu', 'F0'], varies: ['k2', 'c2', 'Omega'] },
   instructor: `<p><strong>Learning goals:</strong> explain the anti-resonance at $\\Omega = \\omega_a$ from the force balance
   on the main mass; see how an absorber splits one resonance into two and how $\\mu$ sets their spacing; tell the
   transient from the steady state; understand Den Hartog's fixed points and why damping cannot push the curve

@@ -58,6 +58,7 @@ export const baseText: DemoText = {
       params: { m: 1, k: 100, zeta: 0, Z: 0.01, r: 1, x0: 0, v0: 0, tEnd: 10 },
     },
   ],
+  assignment: { params: { m: 2, k: 100, zeta: 0.05, Z: 0.01, r: 1.41, x0: 0, v0: 0, tEnd: 10 }, fixed: ['m', 'zeta', 'x0', 'v0'], varies: ['r', 'k'] },
   instructor: `<p><strong>Learning goals:</strong> read and use the transmissibility curve; explain why every curve
   passes TR = 1 at r = √2 and why damping helps at resonance but hurts isolation; tell the start-up transient from
   the steady state.</p>

@@ -63,6 +63,11 @@ export const beamText: DemoText = {
     { text: 'Steel or aluminium: which bar of the same size rings higher? Switch the material preset and compare f1. Why are they so close?', params: { bc: 'clamped-clamped', mode: 1, view: 'mode' } },
     { text: 'Superpose modes 1 and 3 of a pinned–pinned beam. Does the shape ever repeat? Now do the same for a cantilever.', params: { bc: 'pinned-pinned', view: 'superposition', a1: 1, a2: 0, a3: 0.5, a4: 0 } },
   ],
+  assignment: {
+    params: { bc: 'clamped-free', mode: 1, view: 'mode', E: 200e9, rho: 7850, A: 5e-4, I: 4.1667e-9, L: 1 },
+    fixed: ['bc', 'mode', 'view', 'E', 'rho'],
+    varies: ['L', 'A', 'I'],
+  },
   instructor: `<p><strong>Learning goals:</strong> relate the end conditions to the characteristic equation and the
   shape near each end; see that $\\omega_n \\propto (\\beta_n L)^2$ and how $f$ scales with $E$, $\\rho$, the section and $L$;
   count nodes; recognise rigid-body modes of an unsupported beam.</p>

@@ -63,6 +63,7 @@ export const chainText: DemoText = {
       params: { N: 8, ends: 'fixed-fixed', c: 0.5, init: 'pluck', amp: 0.1, j: 3, tEnd: 40 },
     },
   ],
+  assignment: { params: { ends: 'fixed-fixed' }, fixed: ['ends'], varies: ['N'] },
   instructor: `<p><strong>Learning goals:</strong> see that the modes of a uniform chain are sampled sines; read the
   dispersion relation $\\omega = 2\\sqrt{k/m}\\sin(q/2)$ and its cut-off; explain why the low modes approach those of a
   string and the high ones do not; describe any start as a superposition of modes, each keeping its own energy; see

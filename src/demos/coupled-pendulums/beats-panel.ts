@@ -11,6 +11,15 @@ import type { CoupledPendulumsDerived, CoupledPendulumsParams } from './definiti
 /** Below this coupling ratio ω₂ − ω₁ is under 5 % of ω₁: many swings fit into one beat. */
 const WEAK = 0.1;
 
+/** How much of a beat this run shows, and how long a whole one takes ("" when there is none). */
+export function beatsShown(Tbeat: number | null, tEnd: number): string {
+  if (Tbeat === null) return '';
+  const whole = `A whole beat takes ${formatValue(Tbeat)} s`;
+  const n = tEnd / Tbeat;
+  if (n >= 1) return `${whole}; this ${formatValue(tEnd, 3)} s run shows ${formatValue(n, 2) === '1' ? 'one whole beat' : `${formatValue(n, 2)} beats`}.`;
+  return `${whole}; this ${formatValue(tEnd, 3)} s run shows ${formatValue(n, 2)} of one: set t_end to ${formatValue(Math.ceil(Tbeat), 3)} s or more to see the energy come back.`;
+}
+
 export const beatsPanel: PanelSpec<CoupledPendulumsParams, CoupledPendulumsDerived> = {
   id: 'beats',
   title: 'Normal modes and beats',
@@ -21,6 +30,7 @@ export const beatsPanel: PanelSpec<CoupledPendulumsParams, CoupledPendulumsDeriv
     const c = { w1: td('w1'), w2: td('w2'), T1: td('T1'), T2: td('T2'), Tbeat: dd('Tbeat'), half: dd('half'), ratio: dd('ratio') };
     const row = (label: string, v: HTMLElement): HTMLElement => h('div', { class: 'readout' }, h('dt', {}, label), v);
     const verdict = h('p', { class: 'beats-verdict' });
+    const run = h('p', { class: 'beats-run', 'data-beats': 'run' });
     el.append(
       h('table', { class: 'beats-modes' },
         h('thead', {}, h('tr', {}, h('th', { scope: 'col' }, 'Mode'), h('th', { scope: 'col' }, 'ω (rad/s)'), h('th', { scope: 'col' }, 'T (s)'))),
@@ -30,9 +40,10 @@ export const beatsPanel: PanelSpec<CoupledPendulumsParams, CoupledPendulumsDeriv
       h('dl', { class: 'readouts' },
         row('Beat period 2π/(ω₂ − ω₁)', c.Tbeat), row('Full energy transfer after', c.half), row('Coupling k a²/(m g L)', c.ratio)),
       verdict,
+      run,
     );
     return {
-      update(_p, d) {
+      update(p, d) {
         const [w1, w2] = d.values.w;
         const Tb = d.values.Tbeat;
         c.w1.textContent = formatValue(w1);
@@ -50,6 +61,7 @@ export const beatsPanel: PanelSpec<CoupledPendulumsParams, CoupledPendulumsDeriv
           : ratio < WEAK
             ? `Weak coupling: about ${formatValue(swings, 2)} swings per beat, so the beats are clear.`
             : `Strong coupling: only about ${formatValue(swings, 2)} swings per beat; the energy exchange is not a slow beat.`;
+        run.textContent = beatsShown(Tb, p.tEnd);
       },
     };
   },

@@ -3,6 +3,7 @@ import { defineDemo, type DerivedOfDemo, type ParamsOfDemo } from '../../core/de
 import { num, words } from '../../core/param-builders.ts';
 import { integrate } from '../../models/integrate.ts';
 import { coupledPendulumsText } from './text.ts';
+import { BEATS } from './params.ts';
 import { beatFrequency, coupledEnergies, coupledRhs, linearFrequencies } from '../../models/coupled-pendulums.ts';
 
 const CHANNELS = ['theta1', 'theta2', 'omega1', 'omega2', 'E1', 'E2', 'Es'] as const;
@@ -45,7 +46,12 @@ export const coupledPendulums = defineDemo({
   presets: [
     { id: 'in-phase', label: 'In phase', description: 'Both start at 0.1 rad: the spring is never stretched, a normal mode at ω₁ = √(g/L).', params: { theta10: 0.1, theta20: 0.1 } },
     { id: 'out-of-phase', label: 'Out of phase', description: 'Start at +0.1 and −0.1 rad: the faster normal mode when m₁ = m₂ (otherwise θ₁ : θ₂ = m₂ : −m₁ is).', params: { theta10: 0.1, theta20: -0.1 } },
-    { id: 'beats', label: 'Beats', description: 'One pendulum displaced, a weak spring (k ≪ m g L/a²): the motion passes slowly back and forth between the two.', params: { theta10: 0, theta20: 0.1, k: 0.1 } },
+    {
+      id: 'beats', label: 'Beats',
+      description: 'One pendulum displaced, equal bobs and a weak spring (k ≪ m g L/a²): the motion passes slowly back and forth between the two. '
+        + 'A whole beat takes 150 s here (all the energy in pendulum 1 at 75 s, back in pendulum 2 at 150 s); the run lasts 160 s to show it.',
+      params: { m1: BEATS.m1, m2: BEATS.m2, k: BEATS.k, L: BEATS.L, a: BEATS.a, g: BEATS.g, theta10: BEATS.theta10, theta20: BEATS.theta20, tEnd: BEATS.tEnd },
+    },
   ],
   derive(p) {
     const w = linearFrequencies(p);

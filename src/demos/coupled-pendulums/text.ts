@@ -1,6 +1,7 @@
 /** Page text of `coupled-pendulums` (rendered at build time). */
 import type { DemoText } from '../../core/demo-text.ts';
 import { card } from './card.ts';
+import { BEATS } from './params.ts';
 
 export const coupledPendulumsText: DemoText = {
   card,
@@ -39,11 +40,12 @@ export const coupledPendulumsText: DemoText = {
     'The nonlinear model (large angles), the energy plot, the beat period and the coupling ratio are new; g is 9.81 m/s² by default (the original used 9.8).',
   ],
   tryThis: [
-    { text: 'Beats: pendulum 2 starts swinging, pendulum 1 at rest. Predict when pendulum 2 stops and pendulum 1 has all the energy; check against half the beat period in Results.', params: { model: 'linear', m1: 1, m2: 1, k: 0.1, theta10: 0, theta20: 0.1, tEnd: 160 } },
-    { text: 'Double the spring (k = 0.2 N/m). Does the energy pass across twice as fast? Compare the beat period with the one for k = 0.1 N/m.', params: { model: 'linear', m1: 1, m2: 1, k: 0.2, theta10: 0, theta20: 0.1, tEnd: 160 } },
-    { text: 'Make bob 1 twice as heavy. Can pendulum 1 still take all the energy? Watch the energy plot: for a weak spring the most it gets is about 4m₁m₂/(m₁+m₂)² ≈ 89 % of it.', params: { model: 'linear', m1: 2, m2: 1, k: 0.1, theta10: 0, theta20: 0.1, tEnd: 200 } },
-    { text: 'In phase at a large angle (0.8 rad), nonlinear model. Is the period still 2π/ω₁ = 6.02 s? Switch the model to linear and compare the plots.', params: { model: 'nonlinear', m1: 1, m2: 1, k: 0.1, theta10: 0.8, theta20: 0.8, tEnd: 30 } },
+    { text: 'Beats: pendulum 2 starts swinging, pendulum 1 at rest. Predict when pendulum 2 stops and pendulum 1 has all the energy; check against half the beat period in Results. The run lasts one whole beat and a little more: watch the energy come back.', params: BEATS },
+    { text: 'Double the spring (k = 0.2 N/m). Does the energy pass across twice as fast? Compare the beat period with the one for k = 0.1 N/m.', params: { ...BEATS, k: 0.2 } },
+    { text: 'Make bob 1 twice as heavy. Can pendulum 1 still take all the energy? Watch the energy plot: for a weak spring the most it gets is about 4m₁m₂/(m₁+m₂)² ≈ 89 % of it.', params: { ...BEATS, m1: 2, tEnd: 200 } },
+    { text: 'In phase at a large angle (0.8 rad), nonlinear model. Is the period still 2π/ω₁ = 6.02 s? Switch the model to linear and compare the plots.', params: { ...BEATS, model: 'nonlinear', theta10: 0.8, theta20: 0.8, tEnd: 30 } },
   ],
+  assignment: { params: BEATS, fixed: ['model', 'm1', 'm2', 'L', 'a', 'g', 'theta10', 'theta20'], varies: ['k', 'tEnd'] },
   instructor: `<p><strong>Learning goals:</strong> find the normal modes of two coupled oscillators; explain beats as
   the sum of two modes of nearly equal frequency; follow the energy exchange; see where the small-angle model stops
   being good.</p><p><strong>Assignment:</strong> derive $\\omega_2 - \\omega_1$ for a weak spring, predict the time

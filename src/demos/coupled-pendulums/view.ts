@@ -19,7 +19,8 @@ export const coupledPendulumsView = defineView({
     },
   ],
   panels: [beatsPanel],
-  // Beats take minutes of simulated time: play a long run faster, so a run lasts at most about 40 s.
+  // Beats take minutes of simulated time: play a long run faster, so a run lasts at most about 40 s (the transport
+  // labels the clock with the factor, "time runs 2× faster than real").
   playbackRate: (p) => Math.max(1, p.tEnd / 40),
 });
 

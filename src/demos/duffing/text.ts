@@ -75,6 +75,7 @@ export const duffingText: DemoText = {
       params: { ...HARD, k3: 0, Omega: 8, Omega2: 26 },
     },
   ],
+  assignment: { params: HARD, fixed: Object.keys(HARD), varies: ['Omega', 'Omega2'] },
   instructor: `<p><strong>Learning goals:</strong> read a harmonic-balance response curve with three branches and say
   which are stable; predict the jump frequencies of a slow sweep up and down from the folds of the curve; relate the
   lean of the curve to the backbone and the sign of $k_3$; recognise the softening spring's escape over its barrier;

@@ -73,6 +73,8 @@ export const forcedText: DemoText = {
       params: { excitation: 'unbalance', m: 5, me: 0.1, e: 0.1, zeta: 0.1, r: 3 },
     },
   ],
+  // The first prompt's setting: students vary r to find the half-power points (and may change F0 or the start).
+  assignment: { params: { excitation: 'force', m: 5, k: 200, zeta: 0.05 }, fixed: ['excitation', 'm', 'k', 'zeta'], varies: ['r'] },
   instructor: `<p><strong>Learning goals:</strong> read the magnification and phase curves; explain the 90° phase at
   resonance and the linear growth when undamped; measure the damping from the half-power bandwidth; tell the
   transient from the steady state; explain why a rotating unbalance's amplitude tends to $m_e e/m$ and why isolation

@@ -18,9 +18,13 @@ export const freeText: DemoText = {
   <ul>
     <li>$\zeta = 0$: undamped, $x = x_0\cos\omega_n t + (v_0/\omega_n)\sin\omega_n t$;</li>
     <li>$0 < \zeta < 1$: underdamped, an oscillation at $\omega_d$ inside the envelope $e^{-\zeta\omega_n t}$;</li>
-    <li>$\zeta = 1$: critically damped, the fastest return without overshooting more than once;</li>
+    <li>$\zeta = 1$: critically damped, $x = (x_0 + (v_0 + \omega_n x_0)\,t)\,e^{-\omega_n t}$: released from rest
+    ($v_0 = 0$), the fastest return to rest without overshoot. Pushed towards the rest position faster than
+    $\omega_n |x_0|$, it crosses it once, and never again;</li>
     <li>$\zeta > 1$: overdamped, a slow creep back with no oscillation.</li>
   </ul>
+  <p>"Fastest without overshoot" is not "fastest to within a tolerance": a block with a little less damping
+  overshoots by less than, say, 1 % of $x_0$ and gets inside that band sooner than the critically damped one.</p>
   <p>The curves are computed by an adaptive Dormand–Prince 5(4) integrator at a relative tolerance of $10^{-10}$ and
   checked against the closed-form solution in every regime. The drawing exaggerates the displacement so that small
   motions are visible; the scale bar gives the true size.</p>`,
@@ -33,6 +37,7 @@ export const freeText: DemoText = {
     { text: 'Set ζ = 1 (critical damping). Does the block cross the rest position? Now give it a large initial velocity towards the wall.', params: { zeta: 1, x0: 0.05, v0: -1 } },
     { text: 'With ζ = 0.05, count the oscillations until the amplitude halves. Compare with ln 2 / (2πζ) ≈ 2.2.', params: { zeta: 0.05, x0: 0.1, v0: 0, tEnd: 10 } },
   ],
+  assignment: { params: { m: 5, k: 200, x0: 0.05, v0: 0, zeta: 0.05 }, fixed: ['m', 'k', 'x0', 'v0'], varies: ['zeta'] },
   instructor: `<p><strong>Learning goals:</strong> relate $\\omega_n$ to $k$ and $m$; recognise the three damping
   regimes; read the logarithmic decrement off a plot.</p><p><strong>Assignment:</strong> lock $k$ and $m$ and ask
   students to find the damping ratio that returns the block to within 1 % of rest fastest.</p>`,

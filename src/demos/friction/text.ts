@@ -65,6 +65,7 @@ export const frictionText: DemoText = {
       params: { m: 5, k: 200, mu: 0.05, zeta: 0.05, x0: 0.1, v0: 0, g: 9.81 },
     },
   ],
+  assignment: { params: ASSIGNMENT, fixed: Object.keys(ASSIGNMENT), varies: ['mu'] },
   instructor: String.raw`<p><strong>Learning goals:</strong> derive the shifted centres $\pm x_f$ of the sliding phases; explain why
   dry friction removes a constant $4x_f$ per cycle (linear decay) while viscous damping removes a constant fraction
   (exponential decay), and why the logarithmic decrement does not apply; predict the number of half-cycles and the

@@ -44,7 +44,7 @@ export const pendulumText: DemoText = {
   ],
   tryThis: [
     {
-      text: 'Released from 90°, the exact period is 18 % longer than T₀. Predict after how many swings the dashed small-angle ghost is half a swing ahead, then play to check.',
+      text: 'Released from 90°, the exact period T is 18 % longer than T₀, so in each period T the dashed small-angle ghost completes 1.18 of its own. Predict after how many periods T the ghost is half a period ahead (the two then swing in opposite directions), then play to check.',
       params: { L: 3, theta0: 1.5708, omega0: 0, g: 9.81, tEnd: 20 },
     },
     {
@@ -60,6 +60,7 @@ export const pendulumText: DemoText = {
       params: { L: 3, theta0: 1.5708, omega0: 0, g: 1.62, tEnd: 30 },
     },
   ],
+  assignment: { params: { L: 3, g: 9.81, theta0: 0.1745, omega0: 0, tEnd: 30 }, fixed: ['L', 'g'], varies: ['theta0', 'omega0'] },
   instructor: `<p><strong>Learning goals:</strong> see where the small-angle model stops being good enough; compute
   the exact period from an elliptic integral; read a phase portrait with centres, saddles and the separatrix between
   swinging and rotating.</p>

@@ -64,6 +64,11 @@ export const pulseText: DemoText = {
       params: { shape: 'triangular', m: 5.07, k: 200, zeta: 0, F0: 10, td: 2, tEnd: 10 },
     },
   ],
+  assignment: {
+    params: { shape: 'half-sine', m: 5.07, k: 200, zeta: 0, F0: 10, td: 0.25, tEnd: 10 },
+    fixed: ['m', 'k', 'zeta', 'F0'],
+    varies: ['td', 'shape'],
+  },
   instructor: `<p><strong>Learning goals:</strong> read the response to a pulse as superposed impulse responses
   (Duhamel); tell the impulsive, resonant and quasi-static parts of a shock spectrum apart; explain why a sudden
   load doubles the static deflection and a gentle one does not.</p>

@@ -3,6 +3,8 @@ import type { DemoText } from '../../core/demo-text.ts';
 import { card } from './card.ts';
 
 const CAR = { mBody: 2000, mWheel: 250, kSusp: 8e4, kTire: 8e5, cSusp: 1e4 };
+/** The Sedan preset's car (definition.ts; definition.test.ts checks they agree). */
+const SEDAN = { mBody: 400, mWheel: 40, kSusp: 2e4, kTire: 2e5, cSusp: 1700 };
 
 export const quarterCarText: DemoText = {
   card,
@@ -44,8 +46,8 @@ export const quarterCarText: DemoText = {
   <p>Presets: <em>Original</em> is the original demonstration's car on its 1 m sine road. <em>Sedan</em> and
   <em>Sports car</em> are one corner of each (the road stays as chosen), with values set to the ride frequency,
   wheel-hop frequency, damping ratio and mass and stiffness ratios that Gillespie, <cite>Fundamentals of Vehicle
-  Dynamics</cite> (SAE 1992, ch. 5), gives as typical: a sedan at 1.1 Hz body and 11.8 Hz wheel hop with 30 %
-  damping, a sports car at 1.7 Hz and 12.9 Hz with 40 %.</p>
+  Dynamics</cite> (SAE 1992, ch. 5), gives as typical; the page computes $\omega_1$ and $\omega_2$ for them as a sedan
+  at 1.1 Hz body and 11.8 Hz wheel hop with 30 % damping, a sports car at 1.6 Hz and 13.0 Hz with 40 %.</p>
   <p>The curves are computed by an adaptive Dormand–Prince 5(4) integrator at a relative tolerance of
   $10^{-10}$, checked against the exact steady-state and transient solutions.</p>`,
   differences: [
@@ -71,6 +73,11 @@ export const quarterCarText: DemoText = {
       params: { ...CAR, road: 'bump', Z: 0.05, bumpLength: 0.5, speed: 5, tEnd: 5 },
     },
   ],
+  assignment: {
+    params: { ...SEDAN, road: 'random', roadClass: 'C', seed: 1, speed: 20, tEnd: 20 },
+    fixed: ['road', 'roadClass', 'seed', 'speed', 'tEnd'],
+    varies: ['cSusp', 'mBody', 'mWheel', 'kSusp', 'kTire'],
+  },
   instructor: `<p><strong>Learning goals:</strong> identify body bounce and wheel hop in the time response and on the
   frequency response; explain why the body is isolated from about $\\sqrt{2}\\,\\omega_1$ upwards but not at $\\omega_1$; see the
   compromise between ride comfort (RMS body acceleration) and road holding (RMS tire deflection); know the limit of

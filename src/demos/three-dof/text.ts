@@ -27,6 +27,11 @@ export const threeDofText: DemoText = {
     { text: 'Push only block 2, the one the original never showed. Which modes does this start excite (see the energy column)?', params: { x10: 0, x20: 0.1, x30: 0, v10: 0, v20: 0, v30: 0 } },
     { text: 'Make the middle spring five times stiffer (k₂ = 1000 N/m). Predict which natural frequency rises the most, then check the mode table.', params: { k2: 1000, x10: 0.1, x20: 0, x30: 0 } },
   ],
+  assignment: {
+    params: { c1: 0, c2: 0, c3: 0, x10: 0.1, x20: 0, x30: 0, v10: 0, v20: 0, v30: 0 },
+    fixed: ['m1', 'm2', 'm3', 'k1', 'k2', 'k3', 'c1', 'c2', 'c3'],
+    varies: ['x10', 'x20', 'x30', 'v10', 'v20', 'v30'],
+  },
   instructor: `<p><strong>Learning goals:</strong> build the 3×3 M and K of a chain; interpret each mode shape
   (nodes, signs); use the modal energy shares to see which modes an initial condition excites.</p>
   <p><strong>Assignment:</strong> find initial displacements that excite mode 1 and mode 3 equally (in energy),

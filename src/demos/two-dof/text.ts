@@ -29,6 +29,11 @@ export const twoDofText: DemoText = {
     { text: 'Only the dashpot between the blocks (c₂ = 4 N·s/m). Which mode dies away first? Hint: in mode 1 the blocks move nearly together, so that dashpot hardly moves.', params: { x10: 0.1, x20: 0, v10: 0, v20: 0, c1: 0, c2: 4, tEnd: 20 } },
     { text: 'Kick block 2 from rest (v₂₀ = 0.5 m/s). How far does block 1 move, and when does it start?', params: { x10: 0, x20: 0, v10: 0, v20: 0.5, c1: 0, c2: 0 } },
   ],
+  assignment: {
+    params: { m1: 5, m2: 5, k1: 200, k2: 200, c1: 0, c2: 0, x10: 0.1, x20: 0, v10: 0, v20: 0 },
+    fixed: ['m1', 'm2', 'k1', 'k2', 'c1', 'c2'],
+    varies: ['x10', 'x20', 'v10', 'v20'],
+  },
   instructor: `<p><strong>Learning goals:</strong> set up M and K for a chain; find the natural frequencies from
   $\\det(K - \\omega^2 M) = 0$; read a mode shape as the ratio of amplitudes; see that a free motion is a sum of
   modes and that a start in one mode stays in it.</p><p><strong>Assignment:</strong> for $m_1 = m_2 = 5$ kg,
