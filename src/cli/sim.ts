@@ -12,14 +12,12 @@ import { VERSION } from '../core/version.ts';
 import { channelsOf, type DerivedValue, type ShapeDemo } from '../core/demo-model.ts';
 import { applyLimits } from '../core/cross-key-limits.ts';
 import { clip } from '../core/clip.ts';
+import { sampleCountError } from './sample-count.ts';
 
 export interface Io {
   out(s: string): void;
   err(s: string): void;
 }
-
-/** The most samples one call prints (about 50 MB of JSON), so no argument can hang the command. */
-export const MAX_SAMPLES = 1_000_000;
 
 class UsageError extends Error {}
 
@@ -67,7 +65,8 @@ function simulate(argv: readonly string[], warn: (note: string) => void): string
     if (!model.params.some((d) => d.key === 'tEnd')) throw new UsageError(`${model.id} has no duration; --t-end does not apply`);
     if (!given) pairs.push(['tEnd', tEndOpt]);
   }
-  const r = resolveParams(model, pairs);
+  // A key given twice with different values is refused: which one was meant cannot be known.
+  const r = resolveParams(model, pairs, undefined, undefined, 'refuse');
   if (r.errors.length) throw new UsageError(r.errors[0]);
   const limited = applyLimits(model, r.params, 'strict');
   if (limited.errors.length) throw new UsageError(limited.errors[0]);
@@ -82,7 +81,8 @@ function simulate(argv: readonly string[], warn: (note: string) => void): string
   const dt = dtRaw === undefined ? 0.01 : parseNumber(dtRaw);
   if (dt === null || !(dt > 0)) throw new UsageError(`--dt must be a positive number of seconds, not "${clip(dtRaw ?? '')}"`);
   const tEnd = typeof params.tEnd === 'number' ? params.tEnd : 0;
-  if (tEnd / dt + 1 > MAX_SAMPLES) throw new UsageError(`--dt=${dtRaw} gives ${Math.floor(tEnd / dt) + 1} samples over ${tEnd} s; at most ${MAX_SAMPLES} are printed (use a larger --dt)`);
+  const tooMany = sampleCountError(dtRaw ?? '0.01', dt, tEnd);
+  if (tooMany) throw new UsageError(tooMany);
   if (opts.has('points')) throw new UsageError(`--points applies to shape demos (beam) only; use --dt for ${model.id}`);
 
   const derived = model.derive(params);

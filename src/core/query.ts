@@ -57,6 +57,7 @@ export function parseQuery(model: DemoModel, search: string): ParsedQuery {
   const reserved = new Set<string>(RESERVED);
   const r = resolveParams(model, entries, defaults(model.params), reserved);
   notices.push(...r.errors.map((e) => `Link: ${e}. The default is used.`));
+  notices.push(...r.warnings.map((w) => `Link: ${w}.`));
   const limited = applyLimits(model, r.params, 'lenient');
   const params = limited.params;
   notices.push(...limited.notices);

@@ -59,8 +59,17 @@ export function fromFunction(
 }
 
 /** Sample every channel on t_i = t0 + i·dt, i = 0 … ⌊(tEnd − t0)/dt + 1e-9⌋ (the CLI's grid). */
+/**
+ * The number of samples t_i = t0 + i·dt, i = 0 … ⌊span/dt + 1e-9⌋, over a span (s) — the spec's CLI grid; the
+ * 1e-9 keeps a last sample that division rounds just below an integer (10/1e-5 = 999999.9999999999). Infinity when
+ * span/dt overflows.
+ */
+export function gridCount(span: number, dt: number): number {
+  return Math.floor(span / dt + 1e-9) + 1;
+}
+
 export function sampleGrid(traj: Trajectory, dt: number, tEnd = traj.tEnd): { t: number[]; series: Record<string, number[]> } {
-  const n = Math.floor((tEnd - traj.t0) / dt + 1e-9);
+  const n = gridCount(tEnd - traj.t0, dt) - 1;
   const t: number[] = [];
   const series: Record<string, number[]> = {};
   for (const c of traj.channels) series[c] = [];

@@ -44,7 +44,7 @@ export function isUndampedResonance(r: number, zeta: number): boolean {
 
 /** State y = [x, ẋ]. */
 export function baseRhs(p: BaseParams): Rhs {
-  const wn = Math.sqrt(p.k / p.m);
+  const wn = Math.sqrt(p.k) / Math.sqrt(p.m); // √k/√m: k/m over- or underflows at valid extremes, ωn does not
   const W = p.r * wn;
   const c = 2 * p.zeta * Math.sqrt(p.k * p.m);
   const { m, k, Z } = p;
@@ -57,7 +57,7 @@ export function baseRhs(p: BaseParams): Rhs {
 
 /** Exact x(t), ẋ(t): the steady (particular) solution plus the free response that matches x0, v0. */
 export function baseExact(p: BaseParams, t: number): [number, number] {
-  const wn = Math.sqrt(p.k / p.m);
+  const wn = Math.sqrt(p.k) / Math.sqrt(p.m); // √k/√m: k/m over- or underflows at valid extremes, ωn does not
   const W = p.r * wn;
   let xp: number, vp: number, xp0: number, vp0: number;
   if (isUndampedResonance(p.r, p.zeta)) {

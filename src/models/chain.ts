@@ -5,12 +5,15 @@
  *   M ẍ + C ẋ + K x = 0,  M = diag(m1 … mn),
  *   K = [[k1+k2, −k2, 0, …], [−k2, k2+k3, −k3, …], …, [… , −kn, kn]], C the same pattern from c1 … cn.
  * For n = 2 these are the spec's two-dof equations (c2, not the original's c1, in the second row).
+ * Undamped modes: K φ = ω² M φ; with y = M^½ x, M^−½ K M^−½ = Bᵀ B (B the bidiagonal matrix of spring stretches,
+ * B[i][i] = √k_i/√m_i, B[i][i−1] = −√k_i/√m_{i−1}), so ω_r = σ_r(B) (chain-modal.ts).
  * State y = [x1 … xn, v1 … vn].
  * Energy: T = ½ Σ mi vi², V = ½ Σ ki (xi − xi−1)² (x0 ≡ 0, the wall); dE/dt = −Σ ci (vi − vi−1)² ≤ 0.
  */
 import type { Rhs } from '../solvers/ode-types.ts';
-import { generalizedEigen, type ModalAnalysis } from '../solvers/generalized-eigen.ts';
+import type { ModalAnalysis } from '../solvers/generalized-eigen.ts';
 import { symmetricEigen } from '../solvers/symmetric-eigen.ts';
+import { accurateChainModal } from './chain-modal.ts';
 
 export interface ChainParams {
   m: readonly number[];
@@ -34,10 +37,13 @@ export function chainMatrices(p: ChainParams): { M: number[][]; C: number[][]; K
   return { M, C: chainMatrix(p.c), K: chainMatrix(p.k) };
 }
 
-/** Undamped natural frequencies (ascending) and mode shapes (largest entry +1). */
+/**
+ * Undamped natural frequencies (ascending) and mode shapes (largest entry +1), each frequency to a few ulps
+ * relative at any valid masses and stiffnesses (chain-modal.ts: ω_r are the singular values of the bidiagonal
+ * factor of M^−½ K M^−½). Throws a RangeError when a frequency is below the smallest positive double.
+ */
 export function chainModal(p: ChainParams): ModalAnalysis {
-  const { M, K } = chainMatrices(p);
-  return generalizedEigen(K, M);
+  return accurateChainModal(p);
 }
 
 /**

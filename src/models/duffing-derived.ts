@@ -39,7 +39,7 @@ export function duffingDerived(p: DuffingParams): DuffingDerived {
   else if (!(Amax > 0)) notes.push('No finite harmonic-balance amplitude on the frequency grid: there is no backbone.');
   else backbone = duffingBackbone(p, Amax);
   if (backbone?.Omega.includes(null)) {
-    notes.push('The backbone frequency ωn√(1 + 3k3A²/(4k)) is imaginary for A > √(4k/(3|k3|)): those points are null.');
+    notes.push('The backbone frequency ωn√(1 + 3k3A²/(4k)) is imaginary for A > √(4k/(3|k3|)): those points of the backbone are not given.');
   }
   if (p.k3 < 0 && frf.A.some((list) => list.some((A) => A > softeningBarrier(p)))) {
     notes.push(`Some harmonic-balance amplitudes exceed the softening barrier √(k/|k3|) = ${Number(softeningBarrier(p).toPrecision(3))} m: they are listed but cannot be reached.`);

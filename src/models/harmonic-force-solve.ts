@@ -6,6 +6,7 @@
  */
 import type { Trajectory } from '../core/trajectory.ts';
 import { dampingCoefficient } from './free-vibration.ts';
+import { oscillationPeriod } from './oscillator.ts';
 import { forceAmplitude, forcedNaturalFrequency, forcingFrequency, steadyAmplitude, type ForcedParams } from './harmonic-force.ts';
 import { particularSolution } from './harmonic-force-steady.ts';
 import { integrate } from './integrate.ts';
@@ -29,7 +30,7 @@ export function solveForced(p: ForcedParams): Trajectory {
       y0: [p.x0, p.v0],
       tEnd: p.tEnd,
       scale: [amp, amp * Math.max(wn, W)],
-      shortestPeriod: (2 * Math.PI) / Math.max(wn, W),
+      shortestPeriod: oscillationPeriod(wn, p.zeta, W),
     },
     FORCED_CHANNELS,
     (t, y, out) => {

@@ -27,7 +27,7 @@ export interface ForcedParams {
 }
 
 export function forcedNaturalFrequency(p: Pick<ForcedParams, 'k' | 'm'>): number {
-  return Math.sqrt(p.k / p.m);
+  return Math.sqrt(p.k) / Math.sqrt(p.m); // √k/√m: k/m over- or underflows at valid extremes, ωn does not
 }
 
 export function forcingFrequency(p: Pick<ForcedParams, 'k' | 'm' | 'r'>): number {

@@ -24,7 +24,10 @@ export interface TimeSystem {
    * only this way — and the step control, asked for rtol of a motion that small, would otherwise underflow.
    */
   startsAt?: number;
-  /** The shortest natural period (s), to say in the notice how many oscillations a truncated solve needed. */
+  /**
+   * The shortest natural period (s) of a motion that oscillates, to say in the notice how many oscillations a
+   * truncated solve needed. Leave it out when nothing oscillates (ζ ≥ 1): the notice then counts steps.
+   */
   shortestPeriod?: number;
   maxSteps?: number;
 }
@@ -44,7 +47,9 @@ export function integrate(sys: TimeSystem, channels: readonly string[], map: Cha
   const atol = new Float64Array(n);
   for (let i = 0; i < n; i++) {
     const s = Math.abs(sys.scale[i]);
-    atol[i] = DEFAULT_ATOL * (Number.isFinite(s) && s > 0 ? s : 1);
+    // A motion as small as 5e-324 (θ0 = 5e-324) would make 1e-12·s underflow to 0, which the solver refuses.
+    const a = DEFAULT_ATOL * (Number.isFinite(s) && s > 0 ? s : 1);
+    atol[i] = a > 0 ? a : Number.MIN_VALUE;
   }
   const bps = sys.breakpoints ?? [];
   const start = Math.max(0, sys.startsAt ?? 0);
@@ -80,14 +85,24 @@ function atRest(y0: ArrayLike<number>, tEnd: number): OdeSolution {
   };
 }
 
+/**
+ * The notice of a solve stopped early. When the demo names the shortest natural period of a motion that does
+ * oscillate, the step count follows the number of oscillations, and the notice says how many the time shown
+ * holds (at least one; a fraction of an oscillation cannot be what exhausted the steps). Otherwise (overdamped,
+ * damping-stiff, no period known) it counts what the integrator needs: the steps it took (the cap) over the time
+ * it reached, extrapolated to the whole duration — the step size of a stiff decay is steady, so this is close.
+ */
 export function truncationNotice(reason: string, tReached: number, sys: Pick<TimeSystem, 'tEnd' | 'shortestPeriod'>, cap: number): string {
   const shown = `showing the first ${round(tReached)} s of ${round(sys.tEnd)} s`;
-  if (reason.startsWith('step cap') && sys.shortestPeriod && Number.isFinite(sys.shortestPeriod)) {
-    const cycles = sys.tEnd / sys.shortestPeriod;
+  if (!reason.startsWith('step cap')) return `The solution stopped (${reason}); ${shown}.`;
+  const cycles = sys.shortestPeriod && sys.shortestPeriod > 0 ? sys.tEnd / sys.shortestPeriod : NaN;
+  if (Number.isFinite(cycles) && cycles >= 1) {
     return `This combination needs about ${roundCount(cycles)} oscillations in the time shown, more than one solve is allowed to compute; ${shown}. Shorten the duration or lower the frequency.`;
   }
-  if (reason.startsWith('step cap')) return `The solve needed more than ${cap.toLocaleString('en-US')} steps; ${shown}.`;
-  return `The solution stopped (${reason}); ${shown}.`;
+  const allowed = cap.toLocaleString('en-US');
+  const needed = tReached > 0 ? (cap * sys.tEnd) / tReached : Infinity;
+  if (!Number.isFinite(needed)) return `The solve needed more than the ${allowed} steps one solve is allowed; ${shown}.`;
+  return `The whole duration needs about ${roundCount(needed)} integrator steps, more than the ${allowed} one solve is allowed; ${shown}. Shorten the duration.`;
 }
 
 function round(x: number): string {

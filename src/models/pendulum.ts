@@ -7,6 +7,10 @@
  *   k² > 1 rotation (over the top), one revolution takes T = 2 K(1/k²) / (k w0);
  *   k² = 1 the separatrix: the pendulum creeps towards the inverted position and never arrives (T = ∞).
  * Small-angle solution from the same start: θL = θ0 cos w0 t + (ω0/w0) sin w0 t.
+ * Degenerate but valid inputs (g or L down to 5e-324): w0 is formed as √g/√L and T0 as 2π√L/√g, never from g/L
+ * (which underflows to 0 or overflows), so w0 lies in [7e-164, 1.4e163] rad/s; ω0²/(4w0²) is formed as
+ * (ω0/(2w0))², and when that square overflows the motion is a rotation (gravity cannot stop it) whose revolution
+ * time 2K(1/k²)/(k w0) tends to 2π/|ω0|, with k w0 = hypot(sin(θ0/2), ω0/(2w0))·w0.
  */
 import type { Rhs } from '../solvers/ode-types.ts';
 import { ellipticK } from '../solvers/elliptic.ts';
@@ -31,12 +35,19 @@ export interface PendulumRegime {
   thetaMax: number | null;
   /** Libration period or revolution time (s); null on the separatrix. */
   period: number | null;
+  /** The angular speed at the bottom, 2 k w0 = √(2E)/L (rad/s), formed without k² (which may overflow). */
+  bottomRate: number;
 }
 
 const EPS = 2.220446049250313e-16;
 
 export function smallAnglePeriod(L: number, g: number): number {
-  return 2 * Math.PI * Math.sqrt(L / g);
+  return 2 * Math.PI * (Math.sqrt(L) / Math.sqrt(g));
+}
+
+/** w0 = √(g/L) (rad/s), as √g/√L so that it neither underflows nor overflows over the valid ranges. */
+export function smallAngleFrequency(L: number, g: number): number {
+  return Math.sqrt(g) / Math.sqrt(L);
 }
 
 /** State y = [θ, ω]. */
@@ -55,7 +66,7 @@ export function pendulumEnergy(L: number, g: number, theta: number, omega: numbe
 }
 
 export function linearPendulum(p: PendulumParams, t: number): number {
-  const w0 = Math.sqrt(p.g / p.L);
+  const w0 = smallAngleFrequency(p.L, p.g);
   return p.theta0 * Math.cos(w0 * t) + (p.omega0 / w0) * Math.sin(w0 * t);
 }
 
@@ -65,23 +76,31 @@ export function linearPendulum(p: PendulumParams, t: number): number {
  * and are then reported as the separatrix rather than as a libration with a meaningless 80-s period.
  */
 export function pendulumRegime(p: PendulumParams): PendulumRegime {
-  const w0 = Math.sqrt(p.g / p.L);
+  const w0 = smallAngleFrequency(p.L, p.g);
   const sh = Math.sin(0.5 * p.theta0), ch = Math.cos(0.5 * p.theta0);
-  const q = (p.omega0 * p.omega0) / (4 * w0 * w0);
+  const r = p.omega0 / (2 * w0); // finite: |ω0| ≤ 1000 and w0 ≥ 7e-164
+  const q = r * r;
   const k2 = sh * sh + q;
   const kc2 = ch * ch - q;
+  const bottomRate = 2 * Math.hypot(sh, r) * w0;
+  if (!Number.isFinite(q)) return rotation(w0, k2, kc2, bottomRate);
   // Rounding of θ0, ω0 and g/L moves k'² by about this much.
   const noise = 8 * EPS * (Math.abs(p.theta0 * sh * ch) + 2 * q);
-  if (Math.abs(kc2) <= noise) return { motion: 'separatrix', w0, k2, kc2, thetaMax: Math.PI, period: null };
+  if (Math.abs(kc2) <= noise) return { motion: 'separatrix', w0, k2, kc2, thetaMax: Math.PI, period: null, bottomRate };
   if (kc2 > 0) {
     // Released from rest, the amplitude is θ0 itself (the formula would return it to within an ulp).
     const thetaMax = p.omega0 === 0 ? Math.abs(p.theta0) : 2 * Math.atan2(Math.sqrt(k2), Math.sqrt(kc2));
-    return { motion: 'libration', w0, k2, kc2, thetaMax, period: (4 * ellipticK(k2, kc2)) / w0 };
+    return { motion: 'libration', w0, k2, kc2, thetaMax, period: (4 * ellipticK(k2, kc2)) / w0, bottomRate };
   }
-  const k = Math.sqrt(k2);
-  // Parameter 1/k², complement (k² − 1)/k² = −k'²/k².
-  const period = (2 * ellipticK(1 / k2, -kc2 / k2)) / (k * w0);
-  return { motion: 'rotation', w0, k2, kc2, thetaMax: null, period };
+  return rotation(w0, k2, kc2, bottomRate);
+}
+
+/** Over the top: one revolution takes 2K(1/k²)/(k w0), k w0 = bottomRate/2; parameter 1/k², complement −k'²/k². */
+function rotation(w0: number, k2: number, kc2: number, bottomRate: number): PendulumRegime {
+  const m = 1 / k2; // 0 when k² overflowed: then the complement is 1 and K = π/2
+  const mc = Number.isFinite(k2) ? -kc2 / k2 : 1;
+  const period = (2 * ellipticK(m, mc)) / (0.5 * bottomRate);
+  return { motion: 'rotation', w0, k2, kc2, thetaMax: null, period, bottomRate };
 }
 
 /** T/T0 for a release from rest at θ0 ∈ (0, π): (2/π) K(sin²(θ0/2)); 1 at θ0 → 0, ∞ at θ0 → π. */
@@ -95,5 +114,5 @@ export function periodRatio(theta0: number): number {
  * |cos| makes it valid for an unwrapped θ too, where the curve repeats every 2π).
  */
 export function separatrixOmega(theta: number, L: number, g: number): number {
-  return 2 * Math.sqrt(g / L) * Math.abs(Math.cos(0.5 * theta));
+  return 2 * smallAngleFrequency(L, g) * Math.abs(Math.cos(0.5 * theta));
 }

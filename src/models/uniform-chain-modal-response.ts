@@ -17,34 +17,46 @@ export interface ModalResponse {
 
 /** The response of a mode with frequency ω (rad/s) and damping ratio ζ ≥ 0 from (η0, u0). */
 export function modalFreeResponse(w: number, zeta: number, eta0: number, u0: number): ModalResponse {
+  // Everything is written with ω to the first power (q = √|ζ² − 1|, ωd or μ = qω): ω² overflows from ω ≈ 1.3e154
+  // (a 5e-324 kg mass on a 1 N/m spring has ω ≈ 4.5e161 rad/s), ω itself does not.
   const a = zeta * w;
-  const s2 = (zeta - 1) * (zeta + 1) * w * w;
-  const b = u0 + a * eta0;
-  const g = w * w * eta0 + a * u0;
-  if (s2 < 0) {
-    const wd = Math.sqrt(-s2);
+  const q = Math.sqrt(Math.abs((zeta - 1) * (zeta + 1)));
+  if (zeta < 1) {
+    const wd = q * w;
+    // (u0 + a η0)/ωd and (ω² η0 + a u0)/ωd, each term divided before it is multiplied.
+    const bx = u0 / wd + (zeta / q) * eta0, gv = (w / q) * eta0 + (zeta / q) * u0;
     return {
       at(t) {
-        const e = Math.exp(-a * t), c = Math.cos(wd * t), s = Math.sin(wd * t) / wd;
-        return [e * (eta0 * c + b * s), e * (u0 * c - g * s)];
+        const e = Math.exp(-a * t), c = Math.cos(wd * t), s = Math.sin(wd * t);
+        return [e * (eta0 * c + bx * s), e * (u0 * c - gv * s)];
       },
     };
   }
-  const mu = Math.sqrt(s2);
-  const slow = a + mu > 0 ? (w * w) / (a + mu) : 0; // a − μ, the slower decay rate
+  if (q === 0) {
+    // Critical: C = 1, S = t; (ω² η0 + a u0)·t = (ωt)(ω η0 + u0) with a = ω.
+    return {
+      at(t) {
+        const e = Math.exp(-a * t);
+        return [e * (eta0 + (u0 + a * eta0) * t), e * u0 - (e * w * t) * (w * eta0 + u0)];
+      },
+    };
+  }
+  const mu = q * w;
+  const slow = w / (zeta + q); // a − μ = ω²/(a + μ), the slower decay rate
+  const bx = u0 / mu + (zeta / q) * eta0, gv = (w / q) * eta0 + (zeta / q) * u0;
   return {
     at(t) {
-      let eC: number, eS: number; // e^{−at}·C and e^{−at}·S
+      let eC: number, eSh: number; // e^{−at}·cosh μt and e^{−at}·sinh μt
       if (mu * t <= 1) {
         const e = Math.exp(-a * t);
         eC = e * Math.cosh(mu * t);
-        eS = e * (mu > 0 ? Math.sinh(mu * t) / mu : t);
+        eSh = e * Math.sinh(mu * t);
       } else {
         const ep = Math.exp(-slow * t), em = Math.exp(-(a + mu) * t);
         eC = 0.5 * (ep + em);
-        eS = (0.5 * (ep - em)) / mu;
+        eSh = 0.5 * (ep - em);
       }
-      return [eta0 * eC + b * eS, u0 * eC - g * eS];
+      return [eta0 * eC + bx * eSh, u0 * eC - gv * eSh];
     },
   };
 }

@@ -59,7 +59,7 @@ export function sinPiFraction(n: number, D: number): number {
 
 /** The natural frequencies, wavenumbers and mode shapes of the chain, from the closed form. */
 export function uniformChainModes(N: number, ends: ChainEnds, m: number, k: number): UniformChainModes {
-  const w0 = 2 * Math.sqrt(k / m);
+  const w0 = 2 * (Math.sqrt(k) / Math.sqrt(m)); // not √(k/m): k = 1e9 over m = 5e-324 overflows, ω does not
   const w: number[] = [], f: number[] = [], q: number[] = [], modes: number[][] = [];
   for (let r = 1; r <= N; r++) {
     const { num, den } = wavenumberFraction(N, ends, r);

@@ -64,8 +64,8 @@ export function createPlotFrame(container: HTMLElement, title: string, xAxis: Ax
       const width = Math.max(240, Math.floor(observedWidth || 480));
       frame.width = width;
       const key = `${width}|${xDomain.join()}|${yDomain.join()}|${legend.map((l) => l.label).join()}|${units.x ?? ''}|${units.y ?? ''}`;
-      frame.x.domain(xDomain).range([M.left, width - M.right]);
-      frame.y.domain(yDomain).range([height - M.bottom, M.top]);
+      frame.x.domain(tickable(xDomain, xAxis.scale === 'log')).range([M.left, width - M.right]);
+      frame.y.domain(tickable(yDomain, yAxis.scale === 'log')).range([height - M.bottom, M.top]);
       if (yAxis.scale !== 'log') (frame.y as ScaleLinear<number, number>).nice(5);
       if (key === lastKey) return; // same axes as last time: only the marks change
       lastKey = key;
@@ -101,6 +101,20 @@ function axisText(a: AxisSpec): string {
   return a.unit ? `${a.label} [${a.unit}]` : a.label;
 }
 
+/** Below this magnitude a linear axis cannot be ticked (its tick step would leave the normal doubles). */
+const TINY = 1e-280;
+
+/**
+ * A domain an axis can tick: finite, not empty, and (linear) not so small that the tick step would leave the
+ * normal doubles (a panel's ±1.08·bound at an amplitude of 5e-324 m); otherwise the axis of an all-zero curve.
+ */
+export function tickable(d: readonly [number, number], log = false): [number, number] {
+  const [a, b] = d;
+  if (log) return a > 0 && b > a && Number.isFinite(b) ? [a, b] : [0.1, 10];
+  if (!Number.isFinite(a) || !Number.isFinite(b) || !(b > a)) return Number.isFinite(a) && a === b && Math.abs(a) >= TINY ? [a - Math.abs(a) / 2, a + Math.abs(a) / 2] : [-1, 1];
+  return Math.max(Math.abs(a), Math.abs(b)) < TINY ? [-1, 1] : [a, b];
+}
+
 /** A y-domain covering every value, padded, never empty or non-finite. */
 export function extent(values: Iterable<number>, pad = 0.08, log = false): [number, number] {
   let lo = Infinity, hi = -Infinity;
@@ -111,6 +125,9 @@ export function extent(values: Iterable<number>, pad = 0.08, log = false): [numb
   }
   if (!Number.isFinite(lo)) return log ? [0.1, 10] : [-1, 1];
   if (log) return [lo / 1.3, hi * 1.3];
+  // Values that small (x0 = 5e-324 m, say) are zero to the eye, and an axis over them cannot be ticked: the tick
+  // step would be a subnormal or 0. Show them on the axis of an all-zero curve.
+  if (Math.max(Math.abs(lo), Math.abs(hi)) < TINY) return [-1, 1];
   if (hi - lo < 1e-300 || hi - lo <= Math.abs(hi) * 1e-12) {
     const a = Math.abs(hi) || 1;
     return [lo - a * 0.5, hi + a * 0.5];

@@ -94,6 +94,10 @@ export function scaleBar(stage: Stage): { set(x: number, y: number, px: number, 
   const t = svgEl('text', {}, g);
   return {
     set(x, y, px, text) {
+      // A length that has no bar at this scale (L = 5e-324 m: infinitely many pixels per metre) is not drawn.
+      const shown = Number.isFinite(px) && px > 0;
+      g.style.display = shown ? '' : 'none';
+      if (!shown) return;
       p.setAttribute('d', `M${x} ${y - 4} v8 M${x} ${y} h${px} M${x + px} ${y - 4} v8`);
       setAttrs(t, { x: x + px + 6, y: y + 4 });
       t.textContent = text;

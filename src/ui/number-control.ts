@@ -41,10 +41,13 @@ export function numberControl(d: NumberParam, onChange: (v: number) => void, du:
     note);
   if (d.help) el.title = d.help;
   let current = d.default;
+  // True while the box holds typing not yet committed: a recompute that lands meanwhile (another key's change
+  // reaching its frame) must not overwrite what the user is typing.
+  let editing = false;
   const show = (v: number): void => {
     range.value = String(sc.toPos(v));
     range.setAttribute('aria-valuetext', `${formatValue(v * uv.factor)}${unit}`);
-    if (document.activeElement !== text) text.value = shown(v);
+    if (!editing) text.value = shown(v);
     const outside = v < d.slider[0] || v > d.slider[1];
     el.classList.toggle('beyond-slider', outside);
   };
@@ -56,7 +59,9 @@ export function numberControl(d: NumberParam, onChange: (v: number) => void, du:
     show(v);
     onChange(v);
   });
+  text.addEventListener('input', () => { editing = true; });
   const commit = (): void => {
+    editing = false;
     const typed = parseNumber(text.value);
     const c = checkValue(d, typed === null ? text.value : typed / uv.factor);
     if (!c.ok) {
@@ -75,9 +80,9 @@ export function numberControl(d: NumberParam, onChange: (v: number) => void, du:
   text.addEventListener('change', commit);
   text.addEventListener('keydown', (e) => {
     if (e.key === 'Enter') { e.preventDefault(); commit(); }
-    if (e.key === 'Escape') { text.value = shown(current); note.textContent = ''; el.classList.remove('invalid'); }
+    if (e.key === 'Escape') { editing = false; text.value = shown(current); note.textContent = ''; el.classList.remove('invalid'); }
   });
-  text.addEventListener('blur', () => { if (!el.classList.contains('invalid')) text.value = shown(current); });
+  text.addEventListener('blur', () => { editing = false; if (!el.classList.contains('invalid')) text.value = shown(current); });
   show(current);
   return {
     key: d.key,
@@ -87,7 +92,6 @@ export function numberControl(d: NumberParam, onChange: (v: number) => void, du:
       current = v;
       note.textContent = '';
       el.classList.remove('invalid');
-      text.value = shown(v);
       show(v);
     },
     setLocked(locked) {

@@ -35,13 +35,21 @@ export function readouts(descs: readonly DerivedDesc[], du: DisplayUnits = SI_UN
   };
 }
 
-function show(v: DerivedValue | undefined, unit: string, factor: number): string {
+/**
+ * A derived value in words: a number with its unit, "—" for a value that does not exist (null, or a number that is
+ * not finite; the notes below the list say why), a list of numbers with "—" in place of a missing entry (ωd of a
+ * mode split by damping), never the text "null", "NaN" or "Infinity".
+ */
+export function show(v: DerivedValue | undefined, unit: string, factor: number): string {
   const u = unit ? ` ${unit}` : '';
   if (v === null || v === undefined) return '—';
   if (typeof v === 'number') return Number.isFinite(v) ? `${formatValue(v * factor)}${u}` : '—';
   if (typeof v === 'string') return v;
   if (typeof v === 'boolean') return v ? 'yes' : 'no';
   if (Array.isArray(v) && v.length === 0) return 'none';
-  if (Array.isArray(v) && v.every((x) => typeof x === 'number')) return `${(v as number[]).map((x) => formatValue(x * factor)).join(', ')}${u}`;
+  if (Array.isArray(v) && v.every((x) => x === null || typeof x === 'number')) {
+    const items = (v as readonly (number | null)[]).map((x) => (x === null ? '—' : formatValue(x * factor)));
+    return items.every((x) => x === '—') ? '—' : `${items.join(', ')}${u}`;
+  }
   return '';
 }

@@ -4,7 +4,7 @@
  *   npm run test:full  (VL_FULL=1)                   at least 10 000 cases per model
  *   VL_RUNS=<n>                                      n cases per property (e.g. a quick deeper look)
  *   VL_SEED=<seed> [VL_PATH=<path>]                  replay a failure (both are printed with it)
- *   VL_EXTREME=1                                     the extreme tier (known-issues.ts lists what it finds)
+ *   VL_EXTREME=1                                     the extreme tier (down to the smallest subnormal)
  * Seeds are fixed per property in npm test (tests/support/fixed-seeds.ts: the same cases every run); only the
  * full run draws random ones, and prints each. A failure's message carries the seed, the path and the shrunk
  * counterexample.

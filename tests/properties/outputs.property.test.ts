@@ -24,7 +24,7 @@ it('the registry holds demos with distinct ids', () => {
   expect(new Set(demos.map((d) => d.id)).size).toBe(demos.length);
 });
 
-/** VL_EXTREME=1 adds the 'extreme' tier (down to the smallest subnormal): see known-issues.ts for what it finds. */
+/** VL_EXTREME=1 adds the 'extreme' tier (down to the smallest subnormal); not in npm test: it still finds non-finite outputs in 9 demos. */
 const EXTREME = process.env.VL_EXTREME === '1';
 
 for (const model of demos) {

@@ -71,7 +71,7 @@ export const absorber = defineDemo({
     if (q.c2 === 0) notes.push('c2 = 0: the FRF amplitudes are signed (negative = in antiphase with the force).');
     else notes.push('c2 > 0: the FRF amplitudes are magnitudes.');
     if (frf.X1.includes(null)) {
-      notes.push('An undamped natural frequency lies exactly on the FRF grid; there is no steady amplitude there (null).');
+      notes.push('An undamped natural frequency lies exactly on the FRF grid; there is no steady amplitude there, so that point has no value.');
     }
     if (q.k2 === 0) notes.push('k2 = 0: the absorber is not held by a spring (ωa = 0).');
     return { values: { wp, wa, w, frf }, notes };

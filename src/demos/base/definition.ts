@@ -2,7 +2,7 @@
 import { defineDemo } from '../../core/demo-model.ts';
 import { num } from '../../core/param-builders.ts';
 import { integrate } from '../../models/integrate.ts';
-import { naturalFrequency } from '../../models/oscillator.ts';
+import { naturalFrequency, oscillationPeriod } from '../../models/oscillator.ts';
 import { baseRhs, isUndampedResonance, phase, transmissibility } from '../../models/base-excitation.ts';
 import { baseText } from './text.ts';
 
@@ -40,7 +40,7 @@ export const base = defineDemo({
     if (isUndampedResonance(p.r, p.zeta)) {
       TR = null;
       ph = null;
-      notes.push('Undamped resonance (ζ = 0, r = 1): there is no steady state, the amplitude grows in proportion to time, so TR and the phase are null.');
+      notes.push('Undamped resonance (ζ = 0, r = 1): there is no steady state, the amplitude grows in proportion to time, so TR and the phase are not defined.');
     }
     return { values: { wn, Omega: p.r * wn, TR, phase: ph }, notes };
   },
@@ -59,7 +59,7 @@ export const base = defineDemo({
         y0: [p.x0, p.v0],
         tEnd: p.tEnd,
         scale: [amp, amp * fastest],
-        shortestPeriod: (2 * Math.PI) / fastest,
+        shortestPeriod: oscillationPeriod(wn, p.zeta, W),
       },
       ['x', 'z', 'w'],
       (t, y, out) => {

@@ -48,22 +48,22 @@ describe('beam definition', () => {
     const d = beam.derive(p0).values;
     // Blevins' λ1 = 1.87510407 for the cantilever, and the default 50 × 10 mm steel bar.
     const w1 = 1.87510407 ** 2 * Math.sqrt((200e9 * 4.1667e-9) / (7850 * 5e-4 * 1));
-    expect(Math.abs(d.omega[0] / w1 - 1)).toBeLessThan(1e-8);
+    expect(Math.abs(d.omega[0]! / w1 - 1)).toBeLessThan(1e-8);
     expect(d.betaL).toHaveLength(8);
-    expect(d.f[3]).toBeCloseTo(d.omega[3] / (2 * Math.PI), 10);
+    expect(d.f[3]).toBeCloseTo(d.omega[3]! / (2 * Math.PI), 10);
     expect(d.wn).toBe(d.omega[0]);
-    expect(d.Tn).toBeCloseTo(1 / d.fn, 14);
+    expect(d.Tn).toBeCloseTo(1 / d.fn!, 14);
     const d12 = beam.derive(withP({ mode: 12, L: 2 })).values;
     expect(d12.omega).toHaveLength(12);
     // ω ∝ 1/L²
-    expect(d12.omega[0] / d.omega[0]).toBeCloseTo(0.25, 13);
+    expect(d12.omega[0]! / d.omega[0]!).toBeCloseTo(0.25, 13);
   });
 
   it('matches the reference ωn for the original data set (every case)', () => {
     const orig = (beam.presets ?? []).find((x) => x.id === 'original')!.params;
     for (const c of ref.cases) {
       const d = beam.derive(withP({ ...orig, bc: c.label })).values;
-      c.natural_frequencies_demo_data.omega_n_rad_s.forEach((w, i) => expect(Math.abs(d.omega[i] / w - 1)).toBeLessThan(1e-10));
+      c.natural_frequencies_demo_data.omega_n_rad_s.forEach((w, i) => expect(Math.abs(d.omega[i]! / w - 1)).toBeLessThan(1e-10));
     }
   });
 
@@ -107,9 +107,9 @@ describe('beam definition', () => {
       const wn = beam.derive(q).values.wn;
       const traj = beam.solve(q);
       expect(traj.channels).toEqual(['q']);
-      expect(traj.tEnd).toBeCloseTo((BEAM_PERIODS_SHOWN * 2 * Math.PI) / wn, 14);
+      expect(traj.tEnd).toBeCloseTo((BEAM_PERIODS_SHOWN * 2 * Math.PI) / wn!, 14);
       for (const frac of [0.1, 0.25, 1.3, 2.75]) {
-        const t = (frac * 2 * Math.PI) / wn;
+        const t = (frac * 2 * Math.PI) / wn!;
         expect(traj.at(t).q).toBeCloseTo(Math.sin(2 * Math.PI * frac), 12);
       }
       expect(Math.abs(traj.at(traj.tEnd).q)).toBeLessThan(1e-12);
@@ -120,11 +120,31 @@ describe('beam definition', () => {
   it('solve(), superposition view: the axis spans three periods of the slowest mode with a nonzero amplitude', () => {
     const w = beam.derive(p0).values.omega;
     const at = (q: Partial<BeamParams>): number => beam.solve(withP({ view: 'superposition', mode: 6, ...q })).tEnd;
-    expect(at({})).toBeCloseTo((BEAM_PERIODS_SHOWN * 2 * Math.PI) / w[0], 14);
-    expect(at({ a2: 0.5, a4: 1 })).toBeCloseTo((BEAM_PERIODS_SHOWN * 2 * Math.PI) / w[1], 14);
+    expect(at({})).toBeCloseTo((BEAM_PERIODS_SHOWN * 2 * Math.PI) / w[0]!, 14);
+    expect(at({ a2: 0.5, a4: 1 })).toBeCloseTo((BEAM_PERIODS_SHOWN * 2 * Math.PI) / w[1]!, 14);
     // The channel stays the selected mode's q; the page-only keys change neither derived values nor the shape.
     expect(beam.solve(withP({ view: 'superposition', mode: 6 })).channels).toEqual(['q']);
     expect(beam.derive(withP({ view: 'superposition', a1: 1 })).values).toEqual(beam.derive(p0).values);
     expect(beam.shape(withP({ view: 'superposition', a3: 1, rigid: 'show' }), 11)).toEqual(beam.shape(p0, 11));
+  });
+});
+
+describe('beam at the valid edges', () => {
+  it('A = 5e-324 m²: √(EI/(ρA)) taken factor by factor, so ωn is the finite double it is', () => {
+    const d = beam.derive(withP({ A: 5e-324 })).values;
+    const d0 = beam.derive(p0).values;
+    // ωn ∝ 1/√A: the ratio to the default bar's is √(5e-4 / 5e-324).
+    expect(d.wn! / d0.wn! / Math.sqrt(5e-4 / 5e-324) - 1).toBeLessThan(1e-14);
+    expect(Number.isFinite(beam.solve(withP({ A: 5e-324 })).tEnd)).toBe(true);
+  });
+
+  it('L = 5e-324 m: ωn has no double, so it and the period are absent with a note, and the shape stands still', () => {
+    const d = beam.derive(withP({ L: 5e-324 }));
+    expect(d.values.wn).toBeNull();
+    expect(d.values.Tn).toBeNull();
+    expect(d.values.omega.every((w) => w === null)).toBe(true);
+    expect(d.notes.join(' ')).toContain('larger than any double');
+    const traj = beam.solve(withP({ L: 5e-324 }));
+    expect([0, 0.5, 1].map((t) => traj.at(t).q)).toEqual([1, 1, 1]);
   });
 });

@@ -78,7 +78,7 @@ export const beam = defineDemo({
   ],
   channels: [{ key: 'q', label: 'Modal coordinate (w = φn(x)·q)', symbol: 'q', unit: '' }],
   derived: [
-    { key: 'betaLn', label: 'Eigenvalue of the selected mode', symbol: 'β_nL', unit: '' },
+    { key: 'betaLn', label: 'Eigenvalue of the selected mode', symbol: 'β_{n}L', unit: '' },
     { key: 'wn', label: 'Natural frequency of the selected mode', symbol: 'ω_n', unit: 'rad/s' },
     { key: 'fn', label: 'Natural frequency of the selected mode', symbol: 'f_n', unit: 'Hz' },
     { key: 'Tn', label: 'Period of the selected mode', symbol: 'T_n', unit: 's' },
@@ -110,21 +110,25 @@ export const beam = defineDemo({
       f.push(w / (2 * Math.PI));
       if (m.sigma !== null) sigma.push(m.sigma);
     }
-    if (p.bc === 'pinned-pinned') notes.push('σn does not exist for pinned–pinned: φn = √2 sin(nπx/L) has no hyperbolic part.');
+    // The page shows βnL and the shape; the note says what is special about them (and why the CLI has no σ).
+    if (p.bc === 'pinned-pinned') notes.push('Pinned–pinned: βnL = nπ exactly and the shape is the pure sine φn = √2 sin(nπx/L), with no hyperbolic part (so it has no mode-shape coefficient σ).');
     if (p.bc === 'free-free') {
       notes.push('Free–free: two rigid-body modes (translation and rotation) exist at ω = 0; the modes numbered here are the flexible ones (mode 1: βL ≈ 4.730).');
     }
     const wn = omega[p.mode - 1];
+    // (βL/L)² overflows for a beam of L = 5e-324 m: such a frequency has no double, so it is plainly absent.
+    const finite = (w: number): number | null => (Number.isFinite(w) ? w : null);
+    if (!Number.isFinite(wn)) notes.push(`ωn = (βnL/L)²·√(EI/(ρA)) is larger than any double at these values: the frequencies and the period are not shown, and the shape is drawn at rest.`);
     return {
       values: {
         betaLn: bl[p.mode - 1],
-        wn,
-        fn: wn / (2 * Math.PI),
-        Tn: (2 * Math.PI) / wn,
+        wn: finite(wn),
+        fn: finite(wn / (2 * Math.PI)),
+        Tn: Number.isFinite(wn) ? (2 * Math.PI) / wn : null,
         nodes: interiorNodes(beamMode(p.bc, p.mode)),
         betaL: bl,
-        omega,
-        f,
+        omega: omega.map(finite),
+        f: f.map(finite),
         sigma: p.bc === 'pinned-pinned' ? null : sigma,
       },
       notes,
@@ -135,6 +139,8 @@ export const beam = defineDemo({
     // The superposition view spans three periods of its slowest mode, so every mode in the sum completes
     // at least three cycles.
     const wAxis = p.view === 'superposition' ? slowestSuperposedOmega(p) : wn;
+    // A frequency beyond the doubles (see derive) has no time axis: the shape stands at its largest deflection.
+    if (!Number.isFinite(wn) || !Number.isFinite(wAxis)) return fromFunction(1, ['q'], (_t, out) => { out[0] = 1; });
     const tEnd = (BEAM_PERIODS_SHOWN * 2 * Math.PI) / wAxis;
     return fromFunction(tEnd, ['q'], (t, out) => { out[0] = Math.sin(wn * t); });
   },

@@ -30,7 +30,8 @@ export function beamDrawing(p: BeamParams, f: Frame, d: Derived<BeamDerived>): B
   const length = `L = ${formatValue(p.L, 4)} m`;
   if (p.view === 'superposition') {
     const amps = superposedAmplitudes(p);
-    const s = superposition(bc, amps, omega);
+    // A frequency beyond the doubles (only at L near 5e-324 m) stands still: its shape is drawn at rest.
+    const s = superposition(bc, amps, omega.map((w) => w ?? 0));
     const xi = beamSamples(SUPERPOSED_MODES);
     const used = amps.map((a, i) => (a !== 0 ? i + 1 : 0)).filter((n) => n > 0);
     const head = used.length
@@ -42,8 +43,11 @@ export function beamDrawing(p: BeamParams, f: Frame, d: Derived<BeamDerived>): B
   const m = beamMode(bc, n);
   const xi = beamSamples(n);
   const phi = xi.map((x) => m.phi(x));
-  const fn = omega[n - 1] / (2 * Math.PI);
-  const head = `Mode ${n} · ${sub('f', n)} = ${formatHz(fn)} · ${sub('T', n)} = ${formatDuration(1 / fn)}`;
+  const wn = omega[n - 1];
+  const fn = wn === null ? null : wn / (2 * Math.PI);
+  const head = fn === null
+    ? `Mode ${n} · ${sub('f', n)} beyond double precision (see the note)`
+    : `Mode ${n} · ${sub('f', n)} = ${formatHz(fn)} · ${sub('T', n)} = ${formatDuration(1 / fn)}`;
   return {
     bc, xi, w: phi.map((v) => v * f.q), bound: phi.map(Math.abs),
     nodes: d.values.nodes, caption: [head, clock], length,

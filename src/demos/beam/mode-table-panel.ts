@@ -37,11 +37,13 @@ export const modeTablePanel: PanelSpec<BeamParams, BeamDerived> = {
         body.replaceChildren(...rows.map((n) => {
           const pick = h('button', { type: 'button', class: 'btn beam-pick', 'aria-label': `Show mode ${n}`, 'aria-pressed': String(n === sel) }, String(n));
           pick.addEventListener('click', () => api.setParams({ mode: n }));
-          const cell = (col: string, v: number, digits: number): HTMLElement =>
-            h('td', { 'data-col': col, 'data-value': String(v) }, formatValue(v, digits));
+          // A frequency beyond the doubles (see the definition's note) is an empty cell, "—", not "null".
+          const cell = (col: string, v: number | null, digits: number): HTMLElement =>
+            v === null || !Number.isFinite(v) ? h('td', { 'data-col': col }, '—') : h('td', { 'data-col': col, 'data-value': String(v) }, formatValue(v, digits));
+          const fn = f[n - 1], f1 = f[0];
           return h('tr', { 'data-row': n, class: n === sel ? 'selected' : null, 'aria-current': n === sel ? 'true' : null },
             h('td', {}, pick),
-            cell('betaL', bl[n - 1], 6), cell('omega', w[n - 1], 5), cell('f', f[n - 1], 5), cell('ratio', f[n - 1] / f[0], 4));
+            cell('betaL', bl[n - 1], 6), cell('omega', w[n - 1], 5), cell('f', fn, 5), cell('ratio', fn !== null && f1 !== null ? fn / f1 : null, 4));
         }));
       },
     };

@@ -12,7 +12,7 @@ describe('beam playback', () => {
     for (const q of cases) {
       const p = withP(q);
       const d = beam.derive(p);
-      const wall = d.values.Tn / beamPlaybackRate(p, d);
+      const wall = d.values.Tn! / beamPlaybackRate(p, d);
       expect(wall).toBeGreaterThan(1);
       expect(wall).toBeLessThan(2);
       expect(Math.abs(wall / WALL_PERIOD - 1)).toBeLessThan(0.05);
@@ -33,12 +33,12 @@ describe('beam playback', () => {
     const d = beam.derive(p);
     const w = d.values.omega;
     const s = beamSlowdown(p, d);
-    expect((2 * Math.PI / w[0]) * s).toBeGreaterThanOrEqual(2 * 0.95);
-    expect((2 * Math.PI / w[3]) * s).toBeGreaterThanOrEqual(0.15 * 0.95);
+    expect((2 * Math.PI / w[0]!) * s).toBeGreaterThanOrEqual(2 * 0.95);
+    expect((2 * Math.PI / w[3]!) * s).toBeGreaterThanOrEqual(0.15 * 0.95);
     // Only mode 2 in the sum: its period sets the pace, about 2 s.
     const p2 = withP({ view: 'superposition', a2: 1 });
     const d2 = beam.derive(p2);
-    expect((2 * Math.PI / d2.values.omega[1]) * beamSlowdown(p2, d2)).toBeCloseTo(2, 1);
+    expect((2 * Math.PI / d2.values.omega[1]!) * beamSlowdown(p2, d2)).toBeCloseTo(2, 1);
   });
 
   it('formats durations in µs, ms or s', () => {

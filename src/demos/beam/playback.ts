@@ -32,11 +32,13 @@ export function slowdownFor(T: number, wall: number): number {
 /** The slowdown of the page for these parameters (d: the definition's derived values). */
 export function beamSlowdown(p: BeamParams, d: Derived<BeamDerived>): number {
   const omega = d.values.omega;
+  // A frequency beyond the doubles (see the definition) has no clock to slow: the shape stands still.
+  if (d.values.wn === null || omega.some((w) => w === null)) return 1;
   if (p.view !== 'superposition') return slowdownFor((2 * Math.PI) / d.values.wn, WALL_PERIOD);
   const active = superposedAmplitudes(p).map((a, i) => (a !== 0 ? i : -1)).filter((i) => i >= 0);
   const lo = active.length ? active[0] : 0;
   const hi = active.length ? active[active.length - 1] : 0;
-  const tLo = (2 * Math.PI) / omega[lo], tHi = (2 * Math.PI) / omega[hi];
+  const tLo = (2 * Math.PI) / omega[lo]!, tHi = (2 * Math.PI) / omega[hi]!;
   return Math.max(slowdownFor(tLo, SUM_SLOWEST), slowdownFor(tHi, SUM_FASTEST));
 }
 

@@ -63,7 +63,8 @@ export const superpositionPanel: PanelSpec<BeamParams, BeamDerived> = {
         rows.forEach((r, i) => {
           r.slider.value = String(amps[i]);
           r.value.textContent = amps[i].toFixed(2);
-          r.freq.textContent = `(${formatHz(f[i])})`;
+          const fi = f[i];
+          r.freq.textContent = fi === null ? '' : `(${formatHz(fi)})`;
         });
       },
     };

@@ -89,7 +89,7 @@ export const chain = defineDemo({
         w1: w[0],
         f1: w[0] / (2 * Math.PI),
         wN,
-        wCut: 2 * Math.sqrt(p.k / p.m),
+        wCut: 2 * (Math.sqrt(p.k) / Math.sqrt(p.m)),
         // Modal damping of the dashpots beside equal springs (C = (c/k)·K): ζ_r = c·w_r/(2k).
         zeta1: (p.c * w[0]) / (2 * p.k),
         zetaN: (p.c * wN) / (2 * p.k),

@@ -99,7 +99,7 @@ describe('duffing readouts, presets and limits', () => {
     expect(d.values.A.some((A) => A > B)).toBe(true);
     expect(d.notes.join(' ')).toMatch(/beyond the softening barrier/);
     expect(d.values.wBackbone).toBeNull();
-    expect(d.notes.join(' ')).toMatch(/ω_b is null/);
+    expect(d.notes.join(' ')).toMatch(/ω_b does not exist there and is not given/);
   });
 
   it('the presets are valid; the two hardening sweeps are one sweep reversed; linear has k3 = 0', () => {

@@ -79,9 +79,9 @@ export const duffing = defineDemo({
     const top = A.length ? A[A.length - 1] : null;
     const wBackbone = top === null ? null : backboneFrequency(p, top);
     if (top !== null && wBackbone === null) {
-      notes.push('The backbone frequency at the largest amplitude at Ω is imaginary (3k3A²/(4k) < −1): ω_b is null.');
+      notes.push('The backbone frequency at the largest amplitude at Ω is imaginary (3k3A²/(4k) < −1): ω_b does not exist there and is not given.');
     } else if (top === null && p.F0 > 0) {
-      notes.push('Harmonic balance has no finite amplitude at Ω (undamped resonance): ω_b is null.');
+      notes.push('Harmonic balance has no finite amplitude at Ω (undamped resonance): ω_b is not given.');
     }
     if (classifyBranches(A, p).some((b) => b.beyondBarrier)) {
       notes.push('At Ω, some amplitudes lie beyond the softening barrier: the mass cannot oscillate there.');

@@ -4,6 +4,7 @@ import { num } from '../../core/param-builders.ts';
 import { integrate } from '../../models/integrate.ts';
 import { freeText } from './text.ts';
 import { dampingCoefficient, freeRhs, naturalFrequency, regimeOf } from '../../models/free-vibration.ts';
+import { naturalPeriod, oscillationPeriod } from '../../models/oscillator.ts';
 
 export const free = defineDemo({
   id: 'free',
@@ -41,7 +42,7 @@ export const free = defineDemo({
       values: {
         wn,
         fn: wn / (2 * Math.PI),
-        Tn: (2 * Math.PI) / wn,
+        Tn: naturalPeriod(q.k, q.m),
         c: dampingCoefficient(q.zeta, q.k, q.m),
         wd,
         regime: regimeOf(q.zeta),
@@ -53,8 +54,11 @@ export const free = defineDemo({
     const q = p;
     const wn = naturalFrequency(q.k, q.m);
     const amp = Math.max(Math.abs(q.x0), Math.abs(q.v0) / wn) || 1;
+    // With ζ ≥ 1 nothing oscillates: the fast decay, not a period, sets the step, and a truncation notice then
+    // counts the integrator's steps rather than oscillations that do not happen.
+    const shortestPeriod = oscillationPeriod(wn, q.zeta);
     return integrate(
-      { rhs: freeRhs(q), y0: [q.x0, q.v0], tEnd: q.tEnd, scale: [amp, amp * wn], shortestPeriod: (2 * Math.PI) / wn },
+      { rhs: freeRhs(q), y0: [q.x0, q.v0], tEnd: q.tEnd, scale: [amp, amp * wn], shortestPeriod },
       ['x', 'v'],
       (_t, y, out) => { out[0] = y[0]; out[1] = y[1]; },
     );

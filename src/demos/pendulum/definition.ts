@@ -36,8 +36,8 @@ export const pendulum = defineDemo({
     } else if (r.motion === 'separatrix') {
       notes.push(
         p.omega0 === 0
-          ? 'θ0 = ±π with ω0 = 0 is the inverted equilibrium, on the separatrix: the period is infinite (T is null); the slightest disturbance, even rounding, makes it fall in the end.'
-          : 'The energy is exactly that of the inverted position (the separatrix): the pendulum creeps towards the top and never arrives, so the period is infinite (T is null). In the computed motion rounding decides whether it falls back or goes over.',
+          ? 'θ0 = ±π with ω0 = 0 is the inverted equilibrium, on the separatrix: the period is infinite, so T is not given; the slightest disturbance, even rounding, makes it fall in the end.'
+          : 'The energy is exactly that of the inverted position (the separatrix): the pendulum creeps towards the top and never arrives, so the period is infinite and T is not given. In the computed motion rounding decides whether it falls back or goes over.',
       );
     } else if (r.kc2 < 1e-9) {
       notes.push('The energy is within 1e-9 of the separatrix: the period is very long and very sensitive to the inputs.');
@@ -57,7 +57,7 @@ export const pendulum = defineDemo({
     const r = pendulumRegime(p);
     // Scale of θ and ω: the amplitude (π when it goes over the top) and the speed at the bottom, 2k w0.
     const thetaScale = r.thetaMax ?? Math.PI;
-    const omegaScale = 2 * Math.sqrt(r.k2) * r.w0;
+    const omegaScale = r.bottomRate;
     // The output map runs whenever the trajectory is sampled, so it keeps its own copy of the start.
     const start = { L: p.L, g: p.g, theta0: p.theta0, omega0: p.omega0 };
     return integrate(

@@ -1,20 +1,17 @@
 /** `pulse`: the pure definition (parameters, model binding, outputs) of the load-pulse demo. */
 import { defineDemo } from '../../core/demo-model.ts';
+import type { ParamsOf } from '../../core/param.ts';
+import type { Trajectory } from '../../core/trajectory.ts';
 import { num, words } from '../../core/param-builders.ts';
 import { integrate } from '../../models/integrate.ts';
-import { dampingCoefficient, naturalFrequency } from '../../models/oscillator.ts';
+import { dampingCoefficient, naturalFrequency, oscillationPeriod } from '../../models/oscillator.ts';
 import {
   PULSE_SHAPES, PULSE_SHAPE_LABELS, loadBreakpoints, loadSegments, segmentLoad,
 } from '../../models/pulse-load.ts';
 import { pulsePeak } from '../../models/pulse-peak.ts';
 import { pulseText } from './text.ts';
 
-export const pulse = defineDemo({
-  id: 'pulse',
-  title: 'Response to a load pulse',
-  kind: 'time',
-  text: pulseText,
-  params: [
+const PARAMS = [
     words('shape', 'Load shape', PULSE_SHAPES, 'rectangular', { ...PULSE_SHAPE_LABELS }),
     num('m', 'Mass', 'm', 'kg', [1, 20], 5, '(0, 1e6]', { step: 0.1 }),
     num('k', 'Stiffness', 'k', 'N/m', [50, 1000], 200, '(0, 1e9]', { step: 1 }),
@@ -22,7 +19,16 @@ export const pulse = defineDemo({
     num('F0', 'Peak load', 'F₀', 'N', [1, 100], 10, '(0, 1e9]', { step: 0.1 }),
     num('td', 'Pulse duration', 't_d', 's', [0.05, 10], 2, '(0, 1000]', { step: 0.01 }),
     num('tEnd', 'Duration', 't_end', 's', [1, 30], 10, '(0, 1000]', { step: 0.5 }),
-  ],
+] as const;
+
+type PulseParams = ParamsOf<typeof PARAMS>;
+
+export const pulse = defineDemo({
+  id: 'pulse',
+  title: 'Response to a load pulse',
+  kind: 'time',
+  text: pulseText,
+  params: PARAMS,
   channels: [
     { key: 'F', label: 'Load', symbol: 'F', unit: 'N' },
     { key: 'x', label: 'Displacement', symbol: 'x', unit: 'm' },
@@ -44,38 +50,77 @@ export const pulse = defineDemo({
     let tdOverTn: number | null = p.td / Tn;
     if (p.shape === 'step') {
       tdOverTn = null;
-      notes.push('A step load has no duration: td does not apply, so td/Tn is null.');
+      notes.push('A step load has no duration: td does not apply, so td/Tn is not defined.');
     }
     return { values: { wn, fn: wn / (2 * Math.PI), Tn, tdOverTn, uMax: peak.uMax }, notes };
   },
   solve(p) {
-    const wn = naturalFrequency(p.k, p.m);
-    const c = dampingCoefficient(p.zeta, p.k, p.m);
-    const segs = loadSegments(p.shape, p.td);
-    const xs = p.F0 / p.k; // static deflection under F0: u = x / xs
-    // The tolerance follows the motion's true size, uMax·xs (exact, from the closed form): a very short pulse moves
-    // the block far less than xs, and an absolute tolerance of 1e-12·xs would then swamp it.
-    const size = Math.min(Math.max(pulsePeak(p.shape, wn, p.zeta, p.td).uMax, 1e-30), 1) * xs;
-    const { m, k, F0 } = p;
-    return integrate(
-      {
-        // Each step uses its own segment's load formula, so steps ending on a corner integrate it exactly.
-        rhs: (t, y, d, seg) => {
-          d[0] = y[1];
-          d[1] = (F0 * segmentLoad(segs[seg], t) - c * y[1] - k * y[0]) / m;
-        },
-        y0: [0, 0],
-        tEnd: p.tEnd,
-        scale: [size, size * wn],
-        breakpoints: loadBreakpoints(p.shape, p.td),
-        shortestPeriod: (2 * Math.PI) / wn,
-      },
-      ['F', 'x', 'u'],
-      (t, y, out, seg) => {
-        out[0] = F0 * segmentLoad(segs[seg], t);
-        out[1] = y[0];
-        out[2] = y[0] / xs;
-      },
-    );
+    const xs = p.F0 / p.k;
+    return Number.isFinite(xs) ? solveNormalized(p, xs) : solveDirect(p, xs);
   },
 });
+
+/**
+ * The motion in u = x/xs (xs = F0/k, the static deflection): ü = ωn²(F/F0 − u) − 2ζωn u̇. The model is linear, so
+ * x = xs·u exactly, and u stays right where x itself is tiny (F0 = 5e-324 N).
+ */
+function solveNormalized(p: PulseParams, xs: number): Trajectory {
+  const wn = naturalFrequency(p.k, p.m);
+  const segs = loadSegments(p.shape, p.td);
+  // The tolerance follows the motion's true size, uMax (exact, from the closed form): a very short pulse moves
+  // the block far less than xs, and an absolute tolerance of 1e-12 would then swamp it.
+  const size = Math.min(Math.max(pulsePeak(p.shape, wn, p.zeta, p.td).uMax, 1e-30), 1);
+  const { F0, zeta } = p;
+  const w2 = wn * wn;
+  return integrate(
+    {
+      // Each step uses its own segment's load formula, so steps ending on a corner integrate it exactly.
+      rhs: (t, y, d, seg) => {
+        d[0] = y[1];
+        d[1] = w2 * (segmentLoad(segs[seg], t) - y[0]) - 2 * zeta * wn * y[1];
+      },
+      y0: [0, 0],
+      tEnd: p.tEnd,
+      scale: [size, size * wn],
+      breakpoints: loadBreakpoints(p.shape, p.td),
+      shortestPeriod: oscillationPeriod(wn, p.zeta),
+    },
+    ['F', 'x', 'u'],
+    (t, y, out, seg) => {
+      out[0] = F0 * segmentLoad(segs[seg], t);
+      out[1] = y[0] * xs;
+      out[2] = y[0];
+    },
+  );
+}
+
+/**
+ * The motion in x itself, where xs = F0/k is not a finite double (k = 5e-324 N/m): m ẍ = F(t) − c ẋ − k x. So
+ * soft a spring barely acts over the run, and |x| stays within the free mass's F0 tEnd²/(2m); u = x/xs is 0.
+ */
+function solveDirect(p: PulseParams, xs: number): Trajectory {
+  const wn = naturalFrequency(p.k, p.m);
+  const c = dampingCoefficient(p.zeta, p.k, p.m);
+  const segs = loadSegments(p.shape, p.td);
+  const { m, k, F0 } = p;
+  const size = Math.max((F0 * p.tEnd * p.tEnd) / (2 * m), Number.MIN_VALUE);
+  return integrate(
+    {
+      rhs: (t, y, d, seg) => {
+        d[0] = y[1];
+        d[1] = (F0 * segmentLoad(segs[seg], t) - c * y[1] - k * y[0]) / m;
+      },
+      y0: [0, 0],
+      tEnd: p.tEnd,
+      scale: [size, size / p.tEnd],
+      breakpoints: loadBreakpoints(p.shape, p.td),
+      shortestPeriod: oscillationPeriod(wn, p.zeta),
+    },
+    ['F', 'x', 'u'],
+    (t, y, out, seg) => {
+      out[0] = F0 * segmentLoad(segs[seg], t);
+      out[1] = y[0];
+      out[2] = y[0] / xs;
+    },
+  );
+}

@@ -57,7 +57,8 @@ export const quarterCar = defineDemo({
       // One corner of a ~1600 kg mid-size sedan. Gillespie, "Fundamentals of Vehicle Dynamics" (SAE 1992), ch. 5:
       // ride (body bounce) frequency near 1–1.5 Hz, wheel hop 10–12 Hz, suspension damping ratio 0.2–0.4,
       // unsprung mass about 10 % of the sprung mass, tire stiffness about 10 × the suspension rate.
-      // Here: body √(kSusp/mBody) = 7.1 rad/s = 1.1 Hz, wheel hop 11.8 Hz, ζ = cSusp/(2√(kSusp·mBody)) = 0.30.
+      // Here the page's ω₁ = 6.74 rad/s = 1.07 Hz (body bounce, the tire in series with the spring), ω₂ = 74.2 rad/s =
+      // 11.8 Hz (wheel hop), ζ = cSusp/(2√(kSusp·mBody)) = 0.30 (definition.test.ts checks the descriptions).
       id: 'sedan',
       label: 'Sedan',
       description: 'One corner of a mid-size sedan: 400 kg body, 40 kg wheel, 20 kN/m spring, 200 kN/m tire, 1.7 kN·s/m damper '
@@ -66,11 +67,12 @@ export const quarterCar = defineDemo({
     },
     {
       // A stiffer, lighter sports car corner (same source): ride frequency 1.5–2 Hz and more damping.
-      // Here: body √(35000/300) = 10.8 rad/s = 1.7 Hz, wheel hop 12.9 Hz, ζ = 2600/(2√(35000·300)) = 0.40.
+      // Here the page's ω₁ = 10.05 rad/s = 1.60 Hz (√(kSusp/mBody) = 1.72 Hz would ignore the tire in series), ω₂ =
+      // 81.5 rad/s = 13.0 Hz, ζ = 2600/(2√(35000·300)) = 0.40.
       id: 'sports',
       label: 'Sports car',
       description: 'One corner of a sports car: 300 kg body, 40 kg wheel, 35 kN/m spring, 230 kN/m tire, 2.6 kN·s/m damper '
-        + '(body 1.7 Hz, wheel hop 12.9 Hz, 40 % damping).',
+        + '(body 1.6 Hz, wheel hop 13.0 Hz, 40 % damping).',
       params: { mBody: 300, mWheel: 40, kSusp: 3.5e4, kTire: 2.3e5, cSusp: 2600 },
     },
   ],

@@ -46,7 +46,13 @@ export function roadView(p: RoadParams): RoadView {
  * Heights of the road at the distances `d` (m, + ahead of the contact) at time t: u(t + d/v).
  */
 export function roadHeights(r: RoadView, t: number, d: readonly number[]): number[] {
-  return d.map((di) => r.height(t + di / r.speed));
+  const here = r.height(t);
+  // At a speed so small that d/v is not a finite time (5e-324 m/s), the road ahead is never reached: the car
+  // feels only the road under it, which is drawn flat at that height.
+  return d.map((di) => {
+    const at = t + di / r.speed;
+    return Number.isFinite(at) ? r.height(at) : here;
+  });
 }
 
 /**

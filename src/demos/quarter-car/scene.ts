@@ -100,7 +100,8 @@ export function quarterCarScene<P extends Params, D extends DerivedValues>(o: Qu
       return (p, f, d) => {
         const { r, peak } = roadOf(p);
         const A = peak * Math.max(1, o.amplification(p, d));
-        const s = TARGET / (A > 0 && Number.isFinite(A) ? A : 0.05); // px per metre of height
+        // px per metre of height; at most 1e300, so a road of 5e-324 m is drawn flat, not at an infinite gain.
+        const s = Math.min(TARGET / (A > 0 && Number.isFinite(A) ? A : 0.05), 1e300);
         const off = (m: number): number => Math.min(MAX_OFF, Math.max(-MAX_OFF, m * s));
         const pxPerM = W / r.window; // along the road
         const dMin = -CX / pxPerM, dMax = (W - CX) / pxPerM;

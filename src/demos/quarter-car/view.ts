@@ -64,7 +64,10 @@ function caption(p: P, r: RoadView): [string, string] {
     case 'sine': {
       const W = p.Omega;
       if (!(W > 0) || p.Z === 0) return ['Sine road with Ω = 0 or Z = 0: the road is flat', v];
-      return [`Sine road: Z = ${Z}, Ω = ${formatValue(W, 3)} rad/s`, `${v}, so the road's wavelength is 2πv/Ω = ${lengthText(r.wavelength)}`];
+      const lambda = Number.isFinite(r.wavelength) && r.wavelength > 0
+        ? `so the road's wavelength is 2πv/Ω = ${lengthText(r.wavelength)}`
+        : `so the road's wavelength 2πv/Ω is ${r.wavelength > 0 ? 'longer than any double can hold' : 'too short for any double'}`;
+      return [`Sine road: Z = ${Z}, Ω = ${formatValue(W, 3)} rad/s`, `${v}, ${lambda}`];
     }
     case 'bump': return [`Bump ${Z} high and ${lengthText(p.bumpLength)} long, reached at t = ${OBSTACLE_TIME} s`, v];
     case 'step': return [`Kerb ${Z} high, reached at t = ${OBSTACLE_TIME} s`, v];

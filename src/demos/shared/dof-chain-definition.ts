@@ -26,7 +26,7 @@ export type ChainKey<I extends number> = `m${I}` | `k${I}` | `c${I}` | ChainStar
 /** The typed parameters of the chain of masses I: { m1: number; …; tEnd: number }. */
 export type ChainDemoParams<I extends number> = { [K in ChainKey<I>]: number };
 
-/** The chain's derived values: undamped ω (rad/s), f (Hz) and modes[r][dof]; null beyond double precision. */
+/** The chain's derived values: undamped ω (rad/s), f (Hz) and modes[r][dof]; null when a frequency is below 5e-324 rad/s. */
 export type ChainDerived = {
   w: readonly number[] | null;
   f: readonly number[] | null;
@@ -144,11 +144,12 @@ export function chainDefinition<const I extends number>(o: ChainDemoOptions<I>):
     },
     solve(p) {
       const q = chainParamsOf(p, masses);
-      const w = modalOrNull(q)?.w ?? [1, 1];
-      const wMax = w[w.length - 1];
+      const w = modalOrNull(q)?.w;
+      const wMax = w ? w[w.length - 1] : Infinity;
       const y0 = [...q.x0, ...q.v0];
-      // If damping, not oscillation, sets the step size, a notice about "oscillations" would mislead.
-      const dampingStiff = dampingRateOrInf(q) > wMax;
+      // If damping, not oscillation, sets the step size (or no frequency is known), a notice about
+      // "oscillations" would mislead: the notice then counts the integrator's steps.
+      const dampingStiff = !w || dampingRateOrInf(q) > wMax;
       return integrate(
         {
           rhs: chainRhs(q),
@@ -164,9 +165,13 @@ export function chainDefinition<const I extends number>(o: ChainDemoOptions<I>):
   };
 }
 
-const OVERFLOW_NOTE = 'For these masses and stiffnesses the natural frequencies are beyond double precision (k/m overflows or underflows): w, f and modes are null.';
+const OVERFLOW_NOTE = 'For these masses and stiffnesses the lowest natural frequency is below the smallest positive double (5e-324 rad/s): w, f and modes are not given.';
 
-/** The modal analysis, or null when k/m is beyond double precision (e.g. m = 1e-300 next to k = 1e9). */
+/**
+ * The modal analysis, or null when a natural frequency is not representable at all. Every frequency is computed
+ * to a few ulps relative (chain-modal.ts), so m1 = 1e6, m2 = 1e-6, k1 = 1e-9, k2 = 1e9 gives ω ≈ 3.2e-8 and
+ * 3.2e7 rad/s, and m = 5e-324 next to k = 1e9 gives ω ≈ 1.4e166 rad/s.
+ */
 function modalOrNull(q: ChainParams): ReturnType<typeof chainModal> | null {
   try {
     const r = chainModal(q);

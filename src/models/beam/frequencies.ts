@@ -17,5 +17,7 @@ export interface BeamSection {
 /** ωn (rad/s) of the mode with root bL = βnL. Written (bL/L)²·√(EI/(ρA)) to keep L⁴ from overflowing. */
 export function beamOmega(bL: number, s: BeamSection): number {
   const k = bL / s.L;
-  return k * k * Math.sqrt((s.E * s.I) / (s.rho * s.A));
+  // Each factor under its own root: EI/(ρA) overflows or underflows at the valid edges (A = 5e-324 m²) where
+  // the frequency itself is a finite double.
+  return k * k * ((Math.sqrt(s.E) * Math.sqrt(s.I)) / (Math.sqrt(s.rho) * Math.sqrt(s.A)));
 }
