@@ -1,13 +1,15 @@
 /**
  * Generated for every demo (issue 16): no valid input breaks or misleads a page. Each demo gets one test with
- * three page loads: every number key at its lowest valid value at once, then at its highest, each of which must
- * finish the mount; then, in a third page at the defaults, a sweep through the handle's setParams of every key alone at its
- * lower and upper valid edge (and 5e-324 where the range allows it), each word at each of its values, looked at
- * at t = 0 and at the end of the run. Nothing may show NaN, Infinity, undefined or a bare "null", put a non-finite
- * number into an SVG attribute, or log a console error (the fixture fails the test on one). Over http only: the
- * page code is the same from disk.
+ * three page loads: every number key at its lowest valid value at once, then at its highest (masses at their
+ * lowest), each of which must finish the mount; then, in a third page at the defaults, a sweep through the
+ * handle's setParams of every key alone at its lower and upper valid edge (and 5e-324 where the range allows it),
+ * each word at each of its values, looked at at t = 0 and at the end of the run. Nothing may show NaN, Infinity,
+ * undefined or a bare "null", put a non-finite number into an SVG attribute, or log a console error (the fixture
+ * fails the test on one); the upper-edge run, cut short, exports a CSV that says so. Over http only: the page
+ * code is the same from disk.
  */
 import type { Page } from '@playwright/test';
+import { readFileSync } from 'node:fs';
 import { test, expect, type PageLog } from './fixtures.ts';
 import { demos } from '../../src/demos/registry.ts';
 import type { NumberParam, ParamDesc, Params } from '../../src/core/param.ts';
@@ -22,9 +24,10 @@ function edgesOf(d: ParamDesc): (number | string)[] {
   return [...out];
 }
 
+/** Every number key at its lower edge (end 0), or at its upper edge but the masses at their lower (end 1). */
 function query(params: readonly ParamDesc[], end: 0 | 1): string {
   return params.filter((d) => d.kind === 'number')
-    .map((d) => `${d.key}=${encodeURIComponent(String(validInterval(d as NumberParam)[end]))}`).join('&');
+    .map((d) => `${d.key}=${encodeURIComponent(String(validInterval(d as NumberParam)[end && d.unit !== 'kg' ? 1 : 0]))}`).join('&');
 }
 
 /** What is wrong on the page now: words on screen, non-finite SVG attributes, a state that is not finite. */
@@ -85,6 +88,28 @@ async function step(log: PageLog, label: string, run: () => Promise<string[]>): 
   return [...out, ...errors].map((f) => `${label}: ${f}`);
 }
 
+/** Demos solved in closed form (modal superposition, the beam's shape): no run of theirs is ever cut short. */
+const EXACT = new Set(['beam', 'chain']);
+
+/**
+ * The page's CSV of a truncated run says so in its metadata columns (issue 16): the reason and the time reached.
+ * Every demo that integrates is cut short with its keys at their upper edge and its masses at their lower (the
+ * stiffest, lightest, longest run).
+ */
+async function truncatedExport(page: Page, id: string): Promise<string[]> {
+  const truncated = await page.evaluate(() => window.vibrationLab!.state().truncated);
+  if (EXACT.has(id)) return truncated ? [`a closed-form demo reports a truncated run: ${truncated}`] : [];
+  if (!truncated) return ['the run is not cut short, so the truncated export is not checked'];
+  await page.locator('[data-action="export"]').click();
+  const [dl] = await Promise.all([page.waitForEvent('download'), page.locator('[data-export="csv"]').click()]);
+  const csv = readFileSync((await dl.path())!, 'utf8');
+  await page.locator('dialog[open] [data-action="close-dialog"]').click();
+  const out: string[] = [];
+  if (!csv.includes(`truncated,${truncated.includes(',') ? '"' : ''}`)) out.push('the CSV has no "truncated" row');
+  if (!/time reached \[s\],[0-9.e+-]+/.test(csv)) out.push('the CSV has no "time reached [s]" row');
+  return out.map((f) => `truncated export: ${f}`);
+}
+
 /**
  * Known faults, each still reproducing (the test fails when one no longer does: then delete it here). forced at
  * k = 5e-324 N/m: the steady-state part xs has amplitude F̂/(k·|1 − r² + 2iζr|) ≈ 2e324 m, beyond the doubles,
@@ -101,9 +126,9 @@ for (const model of demos) {
     test.setTimeout(120_000);
     const found: string[] = [];
     for (const end of [0, 1] as const) {
-      found.push(...await step(log, `all keys at their ${end ? 'upper' : 'lower'} edge`, async () => {
+      found.push(...await step(log, `all keys at their ${end ? 'upper edge, masses at their lower' : 'lower edge'}`, async () => {
         await mounted(page, `${model.id}.html?${query(model.params, end)}&t=0`);
-        return faults(page);
+        return [...await faults(page), ...(end ? await truncatedExport(page, model.id) : [])];
       }));
     }
     await mounted(page, `${model.id}.html?t=0`);
