@@ -181,7 +181,16 @@ export function mountDemo(view: AnyView): DemoHandle {
     writeState();
   });
   toolbar(need('toolbar'), ctx, () => display.open());
-  const refreshTeaching = teachingPanel(need('teaching'), model, (p) => setNow(p), model.text?.instructor ?? null, store.get().lock);
+  // "Set it up" sets the prompt's parameters, then rewinds to t = 0, pauses and brings the drawing into view:
+  // "press the button, then play" works wherever the page was.
+  const setUp = (p: Params): void => {
+    setNow(p);
+    clock.pause();
+    showTime(0, true);
+    showClock();
+    need('scene').scrollIntoView({ block: 'nearest', behavior: matchMedia('(prefers-reduced-motion: reduce)').matches ? 'auto' : 'smooth' });
+  };
+  const refreshTeaching = teachingPanel(need('teaching'), model, setUp, model.text?.instructor ?? null, store.get().lock);
   refreshTeaching(params());
 
   installCompactLayout(store.get().embed, () => requestAnimationFrame(() => redrawPlots(views, params(), solved)));

@@ -1,5 +1,6 @@
 /** The `free` page end to end (issue: foundation). Runs over http at a sub path (from disk: product.spec.ts). */
 import { test, expect, afterFrames, demoState, openDemo, settledQuery, timeOf } from './fixtures.ts';
+import { freeText } from '../../src/demos/free/text.ts';
 
 test('loads, shows the equation, readouts and moves at once', async ({ page, log }) => {
   void log;
@@ -155,4 +156,19 @@ test('the instructor note\'s assignment link locks m, k and the start, not the Î
   await expect(page.locator('input.slider[data-key="m"]')).toBeDisabled();
   await expect(page.locator('input.slider[data-key="zeta"]')).toBeEnabled();
   expect((await demoState(page)).params).toMatchObject({ m: 5, k: 200, x0: 0.05, v0: 0 });
+});
+
+test('"Set it up" sets the prompt, rewinds to t = 0 and pauses, with the drawing in view', async ({ page, log }) => {
+  void log;
+  await openDemo(page, 'free', 't=1.2');
+  await page.locator('[data-action="play"]').click();
+  await expect.poll(() => timeOf(page)).toBeGreaterThan(1.2);
+  const first = page.locator('.btn-try').first();
+  await first.scrollIntoViewIfNeeded();
+  await first.click();
+  const s = await demoState(page);
+  expect(s.playing).toBe(false);
+  expect(s.t).toBe(0);
+  expect(s.params).toMatchObject(freeText.tryThis![0].params);
+  await expect(page.locator('#scene')).toBeInViewport();
 });
