@@ -88,3 +88,25 @@ test('scrubbing moves the wall with z(t) and the block with x(t)', async ({ page
   expect(kz(1)).toBeLessThan(0);
   expect(kx(1)).toBeCloseTo(kz(1), 1);
 });
+
+test('at r = 3 the shaken wall stays inside the drawing, and the scale bar reads in a sensible unit', async ({ page, log }) => {
+  void log;
+  await openDemo(page, 'base', 'r=3&Z=2&t=0');
+  const walls = page.locator('.scene .part-wall');
+  const width = Number((await page.locator('.scene svg').first().getAttribute('viewBox'))!.split(' ')[2]);
+  for (const t of [0, 0.4, 1.1, 2.3, 3.7, 5.9]) {
+    await page.evaluate((tt) => window.vibrationLab!.setTime(tt), t);
+    const boxes = await walls.evaluateAll((gs) => gs.map((g) => {
+      const b = (g as SVGGraphicsElement).getBBox();
+      const m = /translate\(([-\d.]+)/.exec(g.getAttribute('transform') ?? '');
+      return { left: b.x + Number(m?.[1] ?? 0), right: b.x + b.width + Number(m?.[1] ?? 0) };
+    }));
+    for (const b of boxes) {
+      expect(b.left, `t = ${t}`).toBeGreaterThanOrEqual(-0.5);
+      expect(b.right, `t = ${t}`).toBeLessThanOrEqual(width + 0.5);
+    }
+  }
+  const bar = await page.locator('.scene .part-scalebar text').textContent();
+  expect(bar).toMatch(/^\d+(\.\d+)? (m|cm|mm|µm)$/);
+  expect(bar).not.toMatch(/^\d{4,} mm$/);
+});

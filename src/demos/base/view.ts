@@ -36,6 +36,7 @@ export const baseView = defineView({
     label: 'A block on a spring and dashpot whose wall (the base) is shaken back and forth',
     amplitude: baseDisplayAmplitude,
     baseChannel: 'z',
+    baseAmplitude: (p) => p.Z,
     showDashpot: (p) => p.zeta > 0,
   })),
   plots: [

@@ -10,6 +10,7 @@ import type { SceneSpec } from '../../scene/scene-spec.ts';
 import { formatValue } from '../../core/format.ts';
 import { arrow, block, dashpot, label, scaleBar, spring, wall } from '../../scene/parts.ts';
 import { displayGain } from '../../scene/transform.ts';
+import { lengthText, niceLength } from '../../scene/nice-length.ts';
 
 export interface SdofSceneOptions<P extends Params> {
   label: string;
@@ -19,6 +20,8 @@ export interface SdofSceneOptions<P extends Params> {
   channel?: string;
   /** Channel of the wall's displacement (base excitation). */
   baseChannel?: string;
+  /** The largest |wall displacement| (m): the gain also keeps the shaken wall inside the drawing. */
+  baseAmplitude?: (p: P) => number;
   /** Force arrow: channel and its scale (the largest |F|). */
   force?: { channel: string; max: (p: P) => number };
   showDashpot?: (p: P) => boolean;
@@ -46,7 +49,8 @@ export function springDamperBlock<P extends Params, D extends DerivedValues = De
       const ch = o.channel ?? 'x';
       return (p: P, f: Frame) => {
         const amp = o.amplitude(p);
-        const gain = displayGain(amp, 110, PX_PER_M);
+        // The block may swing 110 px; the shaken wall only as far as the room on its left (WALL_X − 26 − 4 px).
+        const gain = Math.min(displayGain(amp, 110, PX_PER_M), o.baseAmplitude ? displayGain(o.baseAmplitude(p), WALL_X - 30, PX_PER_M) : Infinity);
         const k = PX_PER_M * gain;
         const x = f[ch] * k;
         const z = o.baseChannel ? f[o.baseChannel] * k : 0;
@@ -62,7 +66,7 @@ export function springDamperBlock<P extends Params, D extends DerivedValues = De
         dash.set(left, cy + 20, right, cy + 20, REST_X - BLOCK_W / 2 - WALL_X);
         restMark.set('▾ rest', REST_X, GROUND_Y - BLOCK_H - 10);
         const barM = niceLength(100 / k);
-        bar.set(W - 190, 28, barM * k, `${formatValue(barM * 1000, 3)} mm`);
+        bar.set(W - 190, 28, barM * k, lengthText(barM));
         if (force && o.force) {
           const fmax = o.force.max(p) || 1;
           const len = (f[o.force.channel] / fmax) * 90;
@@ -73,12 +77,4 @@ export function springDamperBlock<P extends Params, D extends DerivedValues = De
       };
     },
   };
-}
-
-/** 1, 2 or 5 × 10ⁿ metres, close to `m`. */
-function niceLength(m: number): number {
-  if (!(m > 0) || !Number.isFinite(m)) return 1e-3;
-  const e = 10 ** Math.floor(Math.log10(m));
-  const r = m / e;
-  return (r < 2 ? 1 : r < 5 ? 2 : 5) * e;
 }
