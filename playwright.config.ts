@@ -19,7 +19,11 @@ export const LMS_PORT = HTTP_PORT + 1;
 export default defineConfig({
   testDir: 'tests/e2e',
   timeout: 30_000,
-  workers: 1,
+  // Two workers, one per core of the machines this runs on, each test on its own (they share nothing but the
+  // static servers): the suite's wall time stays within CI's budget as demos are added. Tests wait on the page's
+  // state, never on time, so a busy core makes them slower, not flaky.
+  workers: 2,
+  fullyParallel: true,
   // A flaky test must fail, not pass on its second try: no retries, in CI as anywhere.
   retries: 0,
   reporter: process.env.CI ? 'list' : 'line',

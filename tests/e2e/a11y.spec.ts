@@ -2,7 +2,7 @@
  * WCAG 2.2 AA by axe on every page, in each theme, paused and playing, and with each dialog open; plus
  * keyboard-only tasks, reduced motion, the live region's rate, and touch on a phone viewport.
  */
-import { test, expect, afterFrames, openDemo } from './fixtures.ts';
+import { test, expect, afterFrames, openDemo, settle } from './fixtures.ts';
 import { demoPages } from './demo-pages.ts';
 import AxeBuilder from '@axe-core/playwright';
 import type { Page } from '@playwright/test';
@@ -75,6 +75,7 @@ for (const id of demoPages) {
     }
     expect(found).toBe(true);
     await page.keyboard.press('End');
+    await settle(page);
     expect(await page.evaluate(() => JSON.stringify(window.vibrationLab!.state().params))).not.toBe(before);
     // Play and pause with the keyboard from the play button.
     await page.locator('[data-action="play"]').focus();
@@ -152,6 +153,7 @@ test('the live description updates after a change settles, never per frame', asy
   expect(Number(await live.getAttribute('data-updates'))).toBe(n0);
   await page.locator('input.num[data-key="zeta"]').fill('2');
   await page.locator('input.num[data-key="zeta"]').press('Enter');
+  await settle(page);
   await expect(live).toContainText('overdamped');
   await expect(live).toHaveAttribute('data-updates', String(n0 + 1));
 });

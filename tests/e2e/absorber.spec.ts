@@ -2,7 +2,7 @@
  * The `absorber` page (issue: quarter-car suspension on a road and tuned vibration absorber). Runs over http at
  * a sub path (from disk: product.spec.ts).
  */
-import { test, expect, demoState, openDemo } from './fixtures.ts';
+import { test, expect, demoState, openDemo, settle } from './fixtures.ts';
 import type { Page } from '@playwright/test';
 
 const seriesD = (page: Page, plot: string): Promise<string[]> =>
@@ -26,6 +26,7 @@ async function setNumber(page: Page, key: string, value: string): Promise<void> 
   const box = page.locator(`input.num[data-key="${key}"]`);
   await box.fill(value);
   await box.press('Enter');
+  await settle(page);
 }
 
 test('loads with ωp, ωa, the two natural frequencies, the plots and no console errors', async ({ page, log }) => {

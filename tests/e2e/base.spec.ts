@@ -1,6 +1,6 @@
 /** The `base` page (issue: demos pulse, base, pendulum). Runs over http at a sub path (from disk: product.spec.ts). */
 import type { Page } from '@playwright/test';
-import { test, expect, demoState, openDemo, settledQuery, timeOf } from './fixtures.ts';
+import { test, expect, demoState, openDemo, settledQuery, timeOf, settle } from './fixtures.ts';
 
 /** The x offset of a translated scene group. */
 async function shiftX(page: Page, selector: string): Promise<number> {
@@ -35,6 +35,7 @@ test('keyboard on the r slider moves the transmissibility marker and changes the
   const r = page.locator('input.slider[data-key="r"]');
   await r.focus();
   await page.keyboard.press('ArrowRight');
+  await settle(page);
   expect(Number(await r.inputValue())).toBeCloseTo(0.51, 9);
   expect((await settledQuery(page)).get('r')).toBe('0.51');
   expect(Number(await marker.getAttribute('cx'))).toBeGreaterThan(before.cx);
@@ -43,6 +44,7 @@ test('keyboard on the r slider moves the transmissibility marker and changes the
   // Up to isolation: at r = 3 the marker is far to the right and below TR = 1 (larger cy on the plot).
   await page.locator('input.num[data-key="r"]').fill('3');
   await page.locator('input.num[data-key="r"]').press('Enter');
+  await settle(page);
   // The plots redraw on the next animation frame: wait for the marker, not for a time.
   await expect.poll(async () => Number(await marker.getAttribute('cx'))).toBeGreaterThan(before.cx + 100);
   expect(Number(await marker.getAttribute('cy'))).toBeGreaterThan(before.cy + 20);

@@ -225,6 +225,7 @@ test('the rectangular-section helper sets A = bh and I = bh³/12; f scales with 
   expect(Math.abs(await cell(page, 1, 'f') / f0 / 2 - 1)).toBeLessThan(1e-5);
   await page.locator('input[data-section="b"]').fill('-3');
   await page.locator('input[data-section="b"]').press('Enter');
+  await settle(page);
   await expect(page.locator('[data-panel="section"] .control-msg')).toContainText('positive');
   expect((await demoState(page)).params.A).toBe(p.A);
   // A preset reads back as its rectangle (timber joist 50 × 100 mm).

@@ -2,7 +2,7 @@
  * Browser checks shared by the chain pages (two-dof, three-dof): one set of tests, registered per page, as the
  * two pages come from one view factory.
  */
-import { test, expect, demoState, openDemo, settledQuery, timeOf } from './fixtures.ts';
+import { test, expect, demoState, openDemo, settledQuery, timeOf, settle } from './fixtures.ts';
 import type { Page } from '@playwright/test';
 
 interface ChainCase {
@@ -85,6 +85,7 @@ export function chainTests(c: ChainCase): void {
     const k = page.locator(`input.slider[data-key="k${c.count}"]`);
     await k.focus();
     await page.keyboard.press('End');
+    await settle(page);
     expect(Number(await k.inputValue())).toBe(1000);
     expect((await settledQuery(page)).get(`k${c.count}`)).toBe('1000');
     expect(await path.getAttribute('d')).not.toBe(before);

@@ -46,6 +46,7 @@ test('the N slider changes the chain, the table, the plots and the URL; j, r and
   const n = page.locator('input.slider[data-key="N"]');
   await n.focus();
   await page.keyboard.press('ArrowRight');
+  await settle(page);
   await expect(page.locator('[data-mode-row]')).toHaveCount(9);
   await expect(page.locator('.scene .part-block:visible')).toHaveCount(9);
   expect((await settledQuery(page)).get('N')).toBe('9');
@@ -54,6 +55,7 @@ test('the N slider changes the chain, the table, the plots and the URL; j, r and
   const box = page.locator('input.num[data-key="N"]');
   await box.fill('2');
   await box.press('Enter');
+  await settle(page);
   await expect(page.locator('#notices')).toContainText('j = 3 is more than N');
   const s = await demoState(page);
   expect(s.params).toMatchObject({ N: 2, j: 2, watch: 2 });

@@ -103,11 +103,13 @@ test('keyboard on the spring slider changes the plots, the beat period and the U
   const k = page.locator('input.slider[data-key="k"]');
   await k.focus();
   await page.keyboard.press('ArrowRight');
+  await settle(page);
   expect(Number(await k.inputValue())).toBeCloseTo(0.11, 10);
   expect((await settledQuery(page)).get('k')).toBe('0.11');
   expect(await path.getAttribute('d')).not.toBe(before);
   await expect(page.locator('[data-beats="Tbeat"]')).not.toHaveText('150.5 s');
   await page.keyboard.press('Home');
+  await settle(page);
   await expect(page.locator('[data-beats="Tbeat"]')).toHaveText('—');
   await expect(page.locator('.beats-verdict')).toContainText('No spring');
 });

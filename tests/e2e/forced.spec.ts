@@ -44,6 +44,7 @@ test('the r slider moves the markers and changes the readouts, the plots and the
   const r = page.locator('input.slider[data-key="r"]');
   await r.focus();
   await page.keyboard.press('ArrowRight');
+  await settle(page);
   expect(Number(await r.inputValue())).toBeCloseTo(0.91, 9);
   expect((await settledQuery(page)).get('r')).toBe('0.91');
   expect((await markerXs(page, 'M'))[0]).toBeGreaterThan(mx);
@@ -51,6 +52,7 @@ test('the r slider moves the markers and changes the readouts, the plots and the
   // Above √2 the floor feels less than the applied force.
   await page.locator('input.num[data-key="r"]').fill('2');
   await page.locator('input.num[data-key="r"]').press('Enter');
+  await settle(page);
   await expect(page.locator('[data-readout="Omega"]')).toHaveText('12.65 rad/s');
   const trf = Number(await page.locator('[data-readout="TRf"]').textContent());
   expect(trf).toBeLessThan(1);

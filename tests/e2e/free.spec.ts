@@ -1,5 +1,5 @@
 /** The `free` page end to end (issue: foundation). Runs over http at a sub path (from disk: product.spec.ts). */
-import { test, expect, afterFrames, demoState, openDemo, settledQuery, timeOf } from './fixtures.ts';
+import { test, expect, afterFrames, demoState, openDemo, settledQuery, timeOf, settle } from './fixtures.ts';
 import { freeText } from '../../src/demos/free/text.ts';
 
 test('loads, shows the equation, readouts and moves at once', async ({ page, log }) => {
@@ -22,18 +22,23 @@ test('keyboard on a slider changes the plot, the readouts and the URL', async ({
   const k = page.locator('input.slider[data-key="k"]');
   await k.focus();
   await page.keyboard.press('ArrowRight');
+  await settle(page);
   expect(Number(await k.inputValue())).toBe(201);
   await expect(page.locator('[data-readout="wn"]')).toHaveText(String(Number(Math.sqrt(201 / 5).toPrecision(4))) + ' rad/s');
   expect((await settledQuery(page)).get('k')).toBe('201');
   expect(await path.getAttribute('d')).not.toBe(before);
   await page.keyboard.press('PageUp');
+  await settle(page);
   expect(Number(await k.inputValue())).toBeGreaterThan(201);
   await page.keyboard.press('End');
+  await settle(page);
   expect(Number(await k.inputValue())).toBe(1000);
   await expect(page.locator('[data-readout="wn"]')).toHaveText('14.14 rad/s');
   await page.keyboard.press('Home');
+  await settle(page);
   expect(Number(await k.inputValue())).toBe(50);
   await page.keyboard.press('PageDown');
+  await settle(page);
   expect(Number(await k.inputValue())).toBe(50);
   expect((await settledQuery(page)).get('k')).toBe('50');
 });
@@ -48,6 +53,7 @@ test('typed entry: beyond the slider is taken, outside the valid range is refuse
   await expect(page.locator('[data-readout="wn"]')).toHaveText('31.62 rad/s');
   await box.fill('-3');
   await box.press('Enter');
+  await settle(page);
   await expect(page.locator('[data-param="k"] .control-msg')).toContainText('(0, 1e9]');
   expect((await demoState(page)).params.k).toBe(5000);
   await box.fill('abc');

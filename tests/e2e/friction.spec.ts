@@ -2,7 +2,7 @@
  * The `friction` page (issue: harmonic force and Coulomb friction damping). Runs over http at a sub path and from
  * file://.
  */
-import { test, expect, demoState, openDemo, settledQuery } from './fixtures.ts';
+import { test, expect, demoState, openDemo, settledQuery, settle } from './fixtures.ts';
 import type { Page } from '@playwright/test';
 
 const xPath = (page: Page) => page.locator('[data-plot="x"] path.fr-x');
@@ -49,6 +49,7 @@ test('the μ slider changes the band, the readouts, the plot and the URL', async
   const mu = page.locator('input.slider[data-key="mu"]');
   await mu.focus();
   await page.keyboard.press('ArrowRight');
+  await settle(page);
   expect(Number(await mu.inputValue())).toBeCloseTo(0.055, 12);
   await expect(page.locator('[data-readout="xf"]')).toHaveText('0.01349 m');
   expect((await settledQuery(page)).get('mu')).toBe('0.055');
@@ -57,6 +58,7 @@ test('the μ slider changes the band, the readouts, the plot and the URL', async
   const box = page.locator('input.num[data-key="mu"]');
   await box.fill('0.1');
   await box.press('Enter');
+  await settle(page);
   await expect(page.locator('[data-readout="halfCycles"]')).toHaveText('2');
   await expect(page.locator('[data-plot="x"] .fr-turns')).toHaveAttribute('data-count', '3');
 });

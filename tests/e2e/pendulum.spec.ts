@@ -1,6 +1,6 @@
 /** The `pendulum` page (issue: demos pulse, base, pendulum). Runs over http at a sub path (from disk: product.spec.ts). */
 import type { Page } from '@playwright/test';
-import { test, expect, demoState, openDemo, settledQuery, timeOf } from './fixtures.ts';
+import { test, expect, demoState, openDemo, settledQuery, timeOf, settle } from './fixtures.ts';
 
 /** The body's bob and pivot in scene pixels (the ghost is the other pendulum). */
 async function bob(page: Page): Promise<{ x: number; y: number; px: number; py: number }> {
@@ -109,5 +109,6 @@ test('over the top: motion is rotation, θ keeps increasing (not wrapped), the b
   // Launched the other way, it goes round backwards.
   await page.locator('input.num[data-key="omega0"]').fill('-6.3');
   await page.locator('input.num[data-key="omega0"]').press('Enter');
+  await settle(page);
   expect((await frameAt(page, 10)).theta).toBeLessThan(-4 * 2 * Math.PI);
 });

@@ -68,6 +68,7 @@ test('keyboard on the td slider changes the plots, the marker and the URL', asyn
   const td = page.locator('input.slider[data-key="td"]');
   await td.focus();
   await page.keyboard.press('ArrowRight');
+  await settle(page);
   expect(Number(await td.inputValue())).toBeCloseTo(0.31, 9);
   expect((await settledQuery(page)).get('td')).toBe('0.31');
   expect(await u.getAttribute('d')).not.toBe(before.d);

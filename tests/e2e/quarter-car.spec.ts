@@ -96,10 +96,12 @@ test('the FRF marker moves with Ω', async ({ page, log }) => {
   await expect.poll(cx).toBeGreaterThan(x0 + 20);
   await box.fill('1');
   await box.press('Enter');
+  await settle(page);
   await expect.poll(cx).toBeLessThan(x0);
   // Ω = 0 has no place on a log axis: no marker.
   await box.fill('0');
   await box.press('Enter');
+  await settle(page);
   await expect(page.locator('[data-plot="frf"] .markers circle')).toHaveCount(0);
 });
 
@@ -122,11 +124,13 @@ test('the random road: the same seed gives the same road, another seed another o
   const seed = page.locator('input.num[data-key="seed"]');
   await seed.fill('2');
   await seed.press('Enter');
+  await settle(page);
   const b = await roadAt();
   expect(b).not.toEqual(a);
   expect(await roadPath()).not.toBe(pa);
   await seed.fill('1');
   await seed.press('Enter');
+  await settle(page);
   expect(await roadAt()).toEqual(a);
   expect(await roadPath()).toBe(pa);
   // The same link in a fresh page draws the same road too.

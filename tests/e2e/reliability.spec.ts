@@ -4,7 +4,7 @@
  * actions per page (default 24 in `npm test`; `npm run test:fuzz` runs 300 per page): a fixed count, not a time
  * window, so a failure replays exactly from its printed seed on any machine.
  */
-import { test, expect } from './fixtures.ts';
+import { test, expect, settle } from './fixtures.ts';
 import { demoPages } from './demo-pages.ts';
 import { fuzz } from './fuzz-driver.ts';
 import { HTTP_PORT, LMS_PORT, SUB_PATH } from '../../playwright.config.ts';
@@ -62,11 +62,13 @@ test('an extreme but valid setting ends with the truncation notice, and the page
   const zeta = page.locator('input.slider[data-key="zeta"]');
   await zeta.focus();
   await page.keyboard.press('ArrowRight');
+  await settle(page);
   await expect(page.locator('input.num[data-key="zeta"]')).toHaveValue('0.06');
   expect(await page.evaluate(() => window.vibrationLab!.state().params.zeta)).toBe(0.06);
   const box = page.locator('input.num[data-key="tEnd"]');
   await box.fill('0.001');
   await box.press('Enter');
+  await settle(page);
   await expect(notice).toHaveCount(0);
 });
 
