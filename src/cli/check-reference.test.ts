@@ -6,7 +6,7 @@
  * this test fails when they drift from what was published (`VL_UPDATE_EVIDENCE=1` rewrites the file).
  */
 import { describe, it, expect } from 'vitest';
-import { spawnSync } from 'node:child_process';
+import { spawn } from 'node:child_process';
 import { existsSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { demos } from '../demos/registry.ts';
@@ -38,6 +38,18 @@ function methodsOf(systems: readonly string[]): Record<string, { file: string; m
   return out;
 }
 
+/** The project's checker over some systems, as a child process. */
+function checker(systems: readonly string[]): Promise<{ stdout: string; stderr: string; status: number | null }> {
+  return new Promise((done, fail) => {
+    const child = spawn('python3', [tool, ...systems], { cwd: root });
+    let stdout = '', stderr = '';
+    child.stdout.setEncoding('utf8').on('data', (d: string) => { stdout += d; });
+    child.stderr.setEncoding('utf8').on('data', (d: string) => { stderr += d; });
+    child.on('error', fail);
+    child.on('close', (status) => done({ stdout, stderr, status }));
+  });
+}
+
 describe('npm run sim against ../shared/reference', () => {
   const registered = new Set(demos.map((d) => d.id));
   const known = existsSync(tool) ? checkerSystems() : new Map<string, string>();
@@ -49,13 +61,18 @@ describe('npm run sim against ../shared/reference', () => {
     expect(systems).toEqual(expect.arrayContaining(['A', 'B', 'C', 'D', 'E', 'F', 'G', 'H', 'I', 'J']));
   });
 
-  it('every reference case of every registered system agrees to 1e-6 of its peak, as published', () => {
-    const r = spawnSync('python3', [tool, ...systems], { cwd: root, encoding: 'utf8', timeout: 840_000 });
-    const last = r.stdout.trim().split('\n').at(-1) ?? '';
-    expect(r.stdout).not.toContain('FAIL');
-    expect(last, r.stdout + r.stderr).toMatch(/^ok: worst error/);
-    expect(r.status).toBe(0);
-    const rows = parseCheckerLines(r.stdout, systemOf);
+  it('every reference case of every registered system agrees to 1e-6 of its peak, as published', async () => {
+    // Two checker processes, each over a contiguous half of the systems (one per core); their outputs, joined in
+    // order, are what one run over all of them prints case by case.
+    const mid = Math.ceil(systems.length / 2);
+    const runs = await Promise.all([systems.slice(0, mid), systems.slice(mid)].filter((h) => h.length).map(checker));
+    for (const r of runs) {
+      const last = r.stdout.trim().split('\n').at(-1) ?? '';
+      expect(r.stdout).not.toContain('FAIL');
+      expect(last, r.stdout + r.stderr).toMatch(/^ok: worst error/);
+      expect(r.status).toBe(0);
+    }
+    const rows = parseCheckerLines(runs.map((r) => r.stdout).join('\n'), systemOf);
     expect(new Set(rows.map((x) => x.system))).toEqual(new Set(systems));
     if (process.env.VL_UPDATE_EVIDENCE === '1') writeFileSync(published, JSON.stringify({ methods: methodsOf(systems), rows }, null, 1) + '\n');
     const pub = JSON.parse(readFileSync(published, 'utf8')) as PublishedReferences;
