@@ -14,10 +14,10 @@ const TAGS = ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa', 'wcag22aa'];
 test.beforeEach(({ baseURL }) => { test.skip(!baseURL?.startsWith('http'), 'accessibility checks run over http'); });
 
 /** axe on the page (or only `scope`); `rules` narrows it to the rules a change can affect (e.g. a theme: contrast). */
-async function axe(page: Page, what: string, scope?: string, rules?: string[]): Promise<void> {
+async function axe(page: Page, what: string, scope?: string | string[], rules?: string[]): Promise<void> {
   let b = new AxeBuilder({ page });
   b = rules ? b.withRules(rules) : b.withTags(TAGS);
-  if (scope) b = b.include(scope);
+  for (const s of typeof scope === 'string' ? [scope] : scope ?? []) b = b.include(s);
   const r = await b.analyze();
   const v = r.violations.map((x) => `${what}: ${x.id} (${x.impact}) ${x.nodes.slice(0, 3).map((n) => n.target.join(' ')).join(' | ')}`);
   expect(v).toEqual([]);
@@ -40,7 +40,7 @@ test('gallery: axe in every theme', async ({ page, log }) => {
 for (const id of demoPages) {
   test(`${id}: axe in every theme, paused and playing, with each dialog open`, async ({ page, log }) => {
     void log;
-    test.setTimeout(120_000); // eight full axe runs
+    test.setTimeout(120_000); // three axe runs over the page, four over parts of it
     await openDemo(page, id, 't=0.4');
     await axe(page, `${id} light paused`);
     // A theme changes colours only: the contrast rules over the whole page in the other themes.
@@ -49,8 +49,9 @@ for (const id of demoPages) {
       await axe(page, `${id} ${theme} paused`, undefined, ['color-contrast', 'link-in-text-block']);
     }
     await setTheme(page, 'light');
+    // Playing changes the transport (the play button's name and state) and the numbers: axe on the transport.
     await page.locator('[data-action="play"]').click();
-    await axe(page, `${id} playing`);
+    await axe(page, `${id} playing`, '.transport');
     await page.locator('[data-action="play"]').click();
     for (const dlg of ['embed', 'export', 'display']) {
       await page.locator(`[data-action="${dlg}"]`).click();
@@ -59,8 +60,7 @@ for (const id of demoPages) {
     }
     await page.locator('#about summary').click();
     await page.locator('.data-table summary').first().click();
-    await axe(page, `${id} about and data table open`, '#about');
-    await axe(page, `${id} data table open`, '.data-table[open]');
+    await axe(page, `${id} about and data table open`, ['#about', '.data-table[open]']);
   });
 
   test(`${id}: keyboard only — set a value, play, pause, reset, export`, async ({ page, log }) => {
