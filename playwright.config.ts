@@ -1,8 +1,8 @@
 /**
  * Browser tests on Debian's Chromium, run two ways: over http at a sub path (every spec), and from disk (file://,
  * as the unzipped offline build). Every page is the same code either way, so from disk runs what can differ
- * there: each page's generated product check (load, display settings, every export, copy link, the URL, play),
- * embedding (a file:// page in an LMS frame, its snippet) and the built page set; the per-demo, accessibility,
+ * there: each page's generated product check (load, display settings, every export, the embed snippet, copy
+ * link, the URL, play) and the built page set; the per-demo, accessibility, embedding (an http LMS parent),
  * sweep and fuzz specs run over http only. Run after `npm run build`.
  */
 import { defineConfig } from '@playwright/test';
@@ -39,7 +39,7 @@ export default defineConfig({
     { name: 'http', use: { baseURL: `http://127.0.0.1:${HTTP_PORT}${SUB_PATH}` } },
     {
       name: 'file',
-      testMatch: ['product.spec.ts', 'embed.spec.ts', 'pages-match-registry.spec.ts'],
+      testMatch: ['product.spec.ts', 'pages-match-registry.spec.ts'],
       use: { baseURL: pathToFileURL(resolve(DIST)).href + '/' },
     },
   ],

@@ -1,8 +1,8 @@
 /**
  * Generated for every demo page: every product feature used once — display settings (themes, units), exports
  * (CSV, SVG, PNG), copy link, play/pause — with a CSP violation listener that must stay silent, no console error and
- * no request off the page's origin (the `log` fixture), and a slider followed by the URL. Runs over http and from
- * file://: it is each page's check from disk.
+ * no request off the page's origin (the `log` fixture), the embed snippet (relative, never a local path), and a
+ * slider followed by the URL. Runs over http and from file://: it is each page's check from disk.
  */
 import { test, expect, settledQuery } from './fixtures.ts';
 import { demoPages } from './demo-pages.ts';
@@ -74,6 +74,15 @@ for (const id of demoPages) {
     expect(png.data.subarray(0, 8)).toEqual(Buffer.from([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a]));
     expect(png.data.readUInt32BE(16)).toBeGreaterThan(300);
     expect(png.data.readUInt32BE(20)).toBeGreaterThan(100);
+    await page.locator('dialog[open] [data-action="close-dialog"]').click();
+
+    // The embed snippet names the page relatively (from disk it must not carry the local path, and says where to
+    // host it), with only LMS-safe attributes.
+    await page.locator('[data-action="embed"]').click();
+    const snippet = await page.locator('dialog[open] textarea[data-field="snippet"]').inputValue();
+    expect(snippet).toMatch(new RegExp(`^<iframe src="[^"]*${id}\\.html\\?[^"]*embed=1`));
+    expect(snippet).not.toMatch(/file:|\/work\/|\/tmp\/|[A-Za-z]:\\/);
+    if (page.url().startsWith('file:')) await expect(page.locator('dialog[open] .dialog-note')).toBeVisible();
     await page.locator('dialog[open] [data-action="close-dialog"]').click();
 
     // A slider moved by key is followed by the URL (from disk too: the state lives in the file URL's query).
