@@ -133,8 +133,8 @@ describe('beam at the valid edges', () => {
   it('A = 5e-324 m²: √(EI/(ρA)) taken factor by factor, so ωn is the finite double it is', () => {
     const d = beam.derive(withP({ A: 5e-324 })).values;
     const d0 = beam.derive(p0).values;
-    // ωn ∝ 1/√A: the ratio to the default bar's is √(5e-4 / 5e-324).
-    expect(d.wn! / d0.wn! / Math.sqrt(5e-4 / 5e-324) - 1).toBeLessThan(1e-14);
+    // ωn ∝ 1/√A: the ratio to the default bar's is √5e-4 / √5e-324 (5e-4 / 5e-324 itself overflows).
+    expect(Math.abs(d.wn! / d0.wn! / (Math.sqrt(5e-4) / Math.sqrt(Number.MIN_VALUE)) - 1)).toBeLessThan(1e-14);
     expect(Number.isFinite(beam.solve(withP({ A: 5e-324 })).tEnd)).toBe(true);
   });
 
