@@ -36,8 +36,8 @@ export function absorberSystem(p: AbsorberParams): LinearSystem {
 export function absorberFrequencies(p: AbsorberParams): { wp: number; wa: number; w: [number, number] } {
   const m2 = p.mu * p.m1;
   return {
-    wp: Math.sqrt(p.k1 / p.m1),
-    wa: Math.sqrt(p.k2 / m2),
+    wp: Math.sqrt(p.k1) / Math.sqrt(p.m1),
+    wa: Math.sqrt(p.k2) / Math.sqrt(m2),
     w: naturalFrequencies2(p.m1, m2, p.k1 + p.k2, -p.k2, p.k2),
   };
 }
@@ -62,7 +62,7 @@ export function absorberRhs(p: AbsorberParams, F0: number, Omega: number): Rhs {
  * or stays still (c2 = 0).
  */
 export function absorberSteady(p: AbsorberParams, r: number): { X1: number | null; X2: number | null } {
-  const wp = Math.sqrt(p.k1 / p.m1);
+  const wp = Math.sqrt(p.k1) / Math.sqrt(p.m1);
   const s = steadyState(absorberSystem(p), [p.k1, 0], r * wp);
   if (!s) {
     if (r === 0) return { X1: 1, X2: p.c2 > 0 ? 1 : 0 };
@@ -100,7 +100,7 @@ export function denHartogOptimum(mu: number): { f: number; zeta: number } {
 export function denHartogParams(m1: number, k1: number, mu: number): { k2: number; c2: number; f: number; zeta: number } {
   const { f, zeta } = denHartogOptimum(mu);
   const m2 = mu * m1;
-  return { k2: mu * f * f * k1, c2: 2 * zeta * m2 * Math.sqrt(k1 / m1), f, zeta };
+  return { k2: mu * f * f * k1, c2: 2 * zeta * m2 * (Math.sqrt(k1) / Math.sqrt(m1)), f, zeta };
 }
 
 /**

@@ -46,7 +46,7 @@ export function isUndampedResonance(r: number, zeta: number): boolean {
 export function baseRhs(p: BaseParams): Rhs {
   const wn = Math.sqrt(p.k) / Math.sqrt(p.m); // √k/√m: k/m over- or underflows at valid extremes, ωn does not
   const W = p.r * wn;
-  const c = 2 * p.zeta * Math.sqrt(p.k * p.m);
+  const c = 2 * p.zeta * (Math.sqrt(p.k) * Math.sqrt(p.m));
   const { m, k, Z } = p;
   return (t, y, d) => {
     const z = Z * Math.cos(W * t), zd = -Z * W * Math.sin(W * t);

@@ -38,7 +38,7 @@ export interface FrictionConstants { wn: number; Tn: number; c: number; fs: numb
 export function frictionConstants(p: FrictionParams): FrictionConstants {
   const wn = Math.sqrt(p.k) / Math.sqrt(p.m); // √k/√m: k/m over- or underflows at valid extremes, ωn does not
   const fs = p.mu * p.m * p.g; // the sliding friction force's magnitude
-  return { wn, Tn: (2 * Math.PI) / wn, c: 2 * p.zeta * Math.sqrt(p.k * p.m), fs, xf: fs / p.k };
+  return { wn, Tn: (2 * Math.PI) / wn, c: 2 * p.zeta * (Math.sqrt(p.k) * Math.sqrt(p.m)), fs, xf: fs / p.k };
 }
 
 /** The direction s of the phase that starts at (x, v): sgn v when moving; from rest −sgn x, or 0 if it sticks. */

@@ -28,7 +28,7 @@ describe('harmonic balance: the linear limit k3 = 0', () => {
     let worst = 0, counts = true;
     for (const m of [0.5, 2, 1e3]) for (const k of [10, 400, 1e7]) for (const zeta of [0, 0.01, 0.3, 2]) for (const F0 of [0.1, 50]) {
       const p = { ...base, m, k, k3: 0, zeta, F0 };
-      const wn = Math.sqrt(k / m);
+      const wn = Math.sqrt(k) / Math.sqrt(m); // as the model writes it (√(k/m) differs in the last bit, which ζ = 0 near r = 1 magnifies)
       const frf = duffingFrf(p);
       frf.Omega.forEach((W, i) => {
         const M = magnification(W / wn, zeta, 'force') as number;

@@ -20,7 +20,7 @@ export type BalanceParams = Pick<DuffingParams, 'm' | 'k' | 'k3' | 'zeta' | 'F0'
 export function balanceAmplitudes(p: BalanceParams, Omega: number): number[] {
   const f = p.F0 / p.k;
   if (!(f > 0) || !Number.isFinite(f)) return [];
-  const rho = Omega / Math.sqrt(p.k / p.m);
+  const rho = Omega / (Math.sqrt(p.k) / Math.sqrt(p.m));
   const a = (1 - rho) * (1 + rho);
   const d = 2 * p.zeta * rho;
   const beta = 0.75 * (p.k3 / p.k) * f * f;
@@ -91,7 +91,7 @@ export function classifyBranches(amplitudes: readonly number[], p: Pick<DuffingP
 
 /** The relative residual of an amplitude in the dimensional balance: |lhs − F0²| over the sum of the term sizes. */
 export function balanceResidual(p: BalanceParams, Omega: number, A: number): number {
-  const c = 2 * p.zeta * Math.sqrt(p.k * p.m);
+  const c = 2 * p.zeta * (Math.sqrt(p.k) * Math.sqrt(p.m));
   const a = p.k - p.m * Omega * Omega;
   const s = A * A;
   const b = 0.75 * p.k3;

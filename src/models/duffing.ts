@@ -27,11 +27,11 @@ export interface DuffingParams {
 }
 
 export function duffingNaturalFrequency(p: Pick<DuffingParams, 'k' | 'm'>): number {
-  return Math.sqrt(p.k / p.m);
+  return Math.sqrt(p.k) / Math.sqrt(p.m);
 }
 
 export function duffingDamping(p: Pick<DuffingParams, 'k' | 'm' | 'zeta'>): number {
-  return 2 * p.zeta * Math.sqrt(p.k * p.m);
+  return 2 * p.zeta * (Math.sqrt(p.k) * Math.sqrt(p.m));
 }
 
 /** Ω(t) (rad/s): constant, or the linear sweep from Omega at t = 0 to Omega2 at tEnd. */

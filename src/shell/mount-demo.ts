@@ -33,7 +33,7 @@ import { installCompactLayout } from './compact-layout.ts';
 import { createStore } from './store.ts';
 import { createFrameScheduler } from './frame-scheduler.ts';
 import { recompute, redrawPlots, showFrame, type BoundViews, type Solved } from './view-bindings.ts';
-import type { DemoHandle } from './demo-handle.ts';
+import { reportedFrame, type DemoHandle } from './demo-handle.ts';
 
 export type { DemoHandle } from './demo-handle.ts';
 
@@ -205,7 +205,7 @@ export function mountDemo(view: AnyView): DemoHandle {
   return {
     state: () => {
       scheduler.flush();
-      return { params: params(), t: solved.t, playing: clock.playing(), derived: solved.derived, frame: solved.frame, truncated: solved.traj.truncated };
+      return { params: params(), t: solved.t, playing: clock.playing(), derived: solved.derived, frame: reportedFrame(solved.frame), truncated: solved.traj.truncated };
     },
     setParams: ctx.setParams,
     setTime: ctx.setTime,

@@ -2,7 +2,7 @@
  * The `absorber` page (issue: quarter-car suspension on a road and tuned vibration absorber). Runs over http at
  * a sub path (from disk: product.spec.ts).
  */
-import { test, expect, demoState, openDemo, settle } from './fixtures.ts';
+import { test, expect, demoState, openDemo, settle, frameOf } from './fixtures.ts';
 import type { Page } from '@playwright/test';
 
 const seriesD = (page: Page, plot: string): Promise<string[]> =>
@@ -162,7 +162,7 @@ test('the force arrow follows F0 sin Ωt and the masses move in the scene', asyn
     const line = page.locator('.scene .force-arrow line');
     const dx = Number(await line.getAttribute('x2')) - Number(await line.getAttribute('x1'));
     const bx = await page.locator('.scene .part-block').first().evaluate((g) => Number(/translate\(([-\d.]+)/.exec(g.getAttribute('transform') ?? '')?.[1]));
-    const F = await page.evaluate(() => window.vibrationLab!.state().frame.F);
+    const { F } = await frameOf(page);
     return { dx, F, bx };
   };
   const W = Math.sqrt(200);

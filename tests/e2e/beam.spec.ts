@@ -150,7 +150,7 @@ test('scrubbing changes the deflection: w = a·φn(x)·q(t), the tip following q
     const pts = await beamPoints(page);
     seen.add(pts.map((p) => p.join()).join());
     // Cantilever mode 1: |φ| is largest at the tip, drawn 70 px at q = ±1 (up positive).
-    expect(pts.at(-1)![1]).toBeCloseTo(150 - 70 * s.frame.q, 1);
+    expect(pts.at(-1)![1]).toBeCloseTo(150 - 70 * s.frame.q!, 1);
     expect(pts[0][1]).toBeCloseTo(150, 1);
   }
   expect(seen.size).toBe(3);

@@ -16,7 +16,7 @@ interface ChainCase {
 async function displacements(page: Page, n: number): Promise<number[]> {
   return page.evaluate((count) => {
     const f = window.vibrationLab!.state().frame;
-    return Array.from({ length: count }, (_, i) => f[`x${i + 1}`]);
+    return Array.from({ length: count }, (_, i) => f[`x${i + 1}`] ?? NaN);
   }, n);
 }
 

@@ -6,7 +6,7 @@ import type { Page } from '@playwright/test';
 async function displacements(page: Page): Promise<number[]> {
   return page.evaluate(() => {
     const s = window.vibrationLab!.state();
-    return Array.from({ length: Number(s.params.N) }, (_, i) => s.frame[`x${i + 1}`]);
+    return Array.from({ length: Number(s.params.N) }, (_, i) => s.frame[`x${i + 1}`] ?? NaN);
   });
 }
 

@@ -1,9 +1,9 @@
 /** The `coupled-pendulums` page (issue: 2-DOF and 3-DOF chains and coupled pendulums). Runs over http at a sub path (from disk: product.spec.ts). */
-import { test, expect, demoState, openDemo, settledQuery, settle } from './fixtures.ts';
+import { test, expect, demoState, openDemo, settledQuery, settle, frameOf } from './fixtures.ts';
 import type { Page } from '@playwright/test';
 
 type Frame = Record<string, number>;
-const frame = (page: Page): Promise<Frame> => page.evaluate(() => ({ ...window.vibrationLab!.state().frame }));
+const frame = (page: Page): Promise<Frame> => frameOf(page);
 
 /** Each pendulum's drawn angle: from its pivot to its bob, measured from the downward vertical. */
 async function drawnAngles(page: Page): Promise<number[]> {

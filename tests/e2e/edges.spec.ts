@@ -110,15 +110,6 @@ async function truncatedExport(page: Page, id: string): Promise<string[]> {
   return out.map((f) => `truncated export: ${f}`);
 }
 
-/**
- * Known faults, each still reproducing (the test fails when one no longer does: then delete it here). forced at
- * k = 5e-324 N/m: the steady-state part xs has amplitude F̂/(k·|1 − r² + 2iζr|) ≈ 2e324 m, beyond the doubles,
- * while x itself (≈ F̂t²/2m) is fine; the channel cannot say "absent" yet.
- */
-const KNOWN: Readonly<Record<string, readonly string[]>> = {
-  forced: ['k=5e-324: frame xs = Infinity', 'k=5e-324: at the end: frame xs = Infinity'],
-};
-
 test.beforeEach(({ baseURL }) => { test.skip(!baseURL?.startsWith('http'), 'the sweep runs over http (the same page code as from disk)'); });
 
 for (const model of demos) {
@@ -136,8 +127,6 @@ for (const model of demos) {
     for (const d of model.params) {
       for (const v of edgesOf(d)) found.push(...await step(log, `${d.key}=${v}`, () => tryParams(page, base, { [d.key]: v })));
     }
-    const known = KNOWN[model.id] ?? [];
-    for (const k of known) expect(found, `known fault no longer reproduces: remove it from KNOWN: ${k}`).toContain(k);
-    expect(found.filter((f) => !known.includes(f))).toEqual([]);
+    expect(found).toEqual([]);
   });
 }

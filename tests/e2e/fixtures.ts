@@ -36,6 +36,13 @@ export const test = base.extend<{ log: PageLog }>({
 export { expect };
 
 /** The demo's handle (window.vibrationLab) state, read in the page. */
+/** The current frame, every channel a number (a channel the handle reports absent, null, fails the test). */
+export async function frameOf(page: Page): Promise<Record<string, number>> {
+  const f = await page.evaluate(() => ({ ...window.vibrationLab!.state().frame }));
+  for (const [k, v] of Object.entries(f)) expect(v, `frame channel ${k}`).not.toBeNull();
+  return f as Record<string, number>;
+}
+
 export async function demoState(page: Page): Promise<{ params: Record<string, number | string>; t: number; playing: boolean; derived: { values: Record<string, unknown> }; frame: Record<string, number> }> {
   return page.evaluate(() => {
     const s = window.vibrationLab!.state();

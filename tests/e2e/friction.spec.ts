@@ -2,7 +2,7 @@
  * The `friction` page (issue: harmonic force and Coulomb friction damping). Runs over http at a sub path and from
  * file://.
  */
-import { test, expect, demoState, openDemo, settledQuery, settle } from './fixtures.ts';
+import { test, expect, demoState, openDemo, settledQuery, settle, frameOf } from './fixtures.ts';
 import type { Page } from '@playwright/test';
 
 const xPath = (page: Page) => page.locator('[data-plot="x"] path.fr-x');
@@ -109,7 +109,7 @@ test('the friction arrow opposes the velocity and flips each half-cycle; after s
   await openDemo(page, 'friction');
   const at = async (t: number): Promise<{ dir: number; v: number; status: string }> => {
     await page.evaluate((tt) => window.vibrationLab!.setTime(tt), t);
-    const s = await page.evaluate(() => window.vibrationLab!.state().frame);
+    const s = await frameOf(page);
     return { dir: await frictionArrow(page), v: s.v, status: (await page.locator('.scene .fr-status').textContent()) ?? '' };
   };
   // Half-cycles end at 0.497, 0.993, 1.490 and 1.987 s (Tn/2 each).

@@ -1,6 +1,6 @@
 /** The `pendulum` page (issue: demos pulse, base, pendulum). Runs over http at a sub path (from disk: product.spec.ts). */
 import type { Page } from '@playwright/test';
-import { test, expect, demoState, openDemo, settledQuery, timeOf, settle } from './fixtures.ts';
+import { test, expect, demoState, openDemo, settledQuery, timeOf, settle, frameOf } from './fixtures.ts';
 
 /** The body's bob and pivot in scene pixels (the ghost is the other pendulum). */
 async function bob(page: Page): Promise<{ x: number; y: number; px: number; py: number }> {
@@ -69,7 +69,7 @@ test('scrubbing swings the bob to the plotted angle', async ({ page, log }) => {
     await scrub.fill(v);
     const s = await demoState(page);
     const b = await bob(page);
-    const theta = (await page.evaluate(() => window.vibrationLab!.state().frame)).theta;
+    const { theta } = await frameOf(page);
     // Angle from the downward vertical, positive towards +x (y points down on screen).
     expect(Math.atan2(b.x - b.px, b.y - b.py)).toBeCloseTo(theta, 2);
     seen.add(Math.round(b.x));

@@ -2,13 +2,13 @@
  * The `quarter-car` page (issue: quarter-car suspension on a road and tuned vibration absorber). Runs over http
  * at a sub path (from disk: product.spec.ts).
  */
-import { test, expect, demoState, openDemo, settle } from './fixtures.ts';
+import { test, expect, demoState, openDemo, settle, frameOf } from './fixtures.ts';
 import type { Page } from '@playwright/test';
 
 const seriesD = (page: Page, plot: string): Promise<string[]> =>
   page.locator(`[data-plot="${plot}"] path.series`).evaluateAll((ps) => ps.map((p) => p.getAttribute('d') ?? ''));
 
-const frame = (page: Page): Promise<Record<string, number>> => page.evaluate(() => ({ ...window.vibrationLab!.state().frame }));
+const frame = (page: Page): Promise<Record<string, number>> => frameOf(page);
 
 async function plotsNow(page: Page): Promise<string> {
   const all = await Promise.all(['disp', 'acc', 'tire', 'travel'].map((id) => seriesD(page, id)));

@@ -16,7 +16,7 @@ const sub = (n: number): string => String(n).split('').map((c) => SUB[Number(c)]
 
 /** ω_r / (√(k/m)·q_r): the chain's frequency over the string's at the same wavenumber. */
 export function stringRatio(w: number, q: number, k: number, m: number): number {
-  return w / (Math.sqrt(k / m) * q);
+  return w / ((Math.sqrt(k) / Math.sqrt(m)) * q);
 }
 
 /** "x(0) = 0.0853 φ₁ + 0.0371 φ₂ − 0.0104 φ₃ + …": the largest terms of the start in mode order. */

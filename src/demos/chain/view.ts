@@ -22,7 +22,7 @@ type D = Derived<ChainDerivedValues>;
 const Q_POINTS = 121;
 
 /** Top of the ω axis: the string's line at q = π, above the chain's cut-off 2√(k/m). */
-const wTop = (p: P): number => 1.06 * Math.PI * Math.sqrt(p.k / p.m);
+const wTop = (p: P): number => 1.06 * Math.PI * (Math.sqrt(p.k) / Math.sqrt(p.m));
 
 /** The mode to mark: r for a mode start, else the one with the most energy in this start. */
 export function markedMode(p: P, d: D): { r: number; why: string } {
@@ -43,7 +43,7 @@ export const chainView = defineView({
       xDomain: () => [0, Math.PI],
       yDomain: (p) => [0, wTop(p)],
       curves: (p, d): Curve[] => {
-        const w0 = Math.sqrt(p.k / p.m);
+        const w0 = Math.sqrt(p.k) / Math.sqrt(p.m);
         const qs = Array.from({ length: Q_POINTS }, (_, i) => (Math.PI * i) / (Q_POINTS - 1));
         // Each mode as a short vertical tick at (q_r, ω_r), NaN breaking the line between ticks; above 60 modes
         // they would merge into a band over the curve, which then stands for them.

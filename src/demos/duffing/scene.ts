@@ -42,7 +42,7 @@ export function drawingAmplitude(p: P): number {
   g.Omega.forEach((W0, i) => { if (near(W0)) take(g.roots[i]); });
   take(balanceAmplitudes(p, lo));
   take(balanceAmplitudes(p, hi));
-  const wn = Math.sqrt(p.k / p.m);
+  const wn = Math.sqrt(p.k) / Math.sqrt(p.m);
   const start = Math.hypot(p.x0, p.v0 / wn);
   const B = softeningBarrier(p);
   let amp = Math.max(A, start, Math.abs(p.x0));

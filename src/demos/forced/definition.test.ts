@@ -200,3 +200,15 @@ describe('forced text', () => {
     expect(forced.text!.about).toContain('not in the original 2012 set');
   });
 });
+
+describe('forced at k = 5e-324 (issue 16)', () => {
+  it('xs is beyond the doubles (X ≈ 2e324 m): absent in the CLI, a note says why, x stays finite and right', () => {
+    const run = cli(['k=5e-324', 'tEnd=1']);
+    expect(run.code).toBe(0);
+    const out = JSON.parse(run.out) as { notes: string[]; series: { x: number[]; xs: (number | null)[] } };
+    expect(out.notes.join(' ')).toMatch(/beyond the largest double.*xs are absent/);
+    expect(out.series.xs.every((v) => v === null)).toBe(true);
+    // k ≈ 0: x = F0 t²/(2m) with F0 = 10 N, m = 5 kg.
+    expect(out.series.x[50]).toBeCloseTo((10 * 0.25) / 10, 12);
+  });
+});
