@@ -7,7 +7,7 @@ import { existsSync, readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 
 const root = resolve(import.meta.dirname, '..');
-const SHIPPED = ['katex', 'd3-axis', 'd3-scale', 'd3-selection', 'd3-shape', 'd3-array', 'd3-color', 'd3-format', 'd3-interpolate', 'd3-path', 'd3-time', 'd3-time-format', 'internmap'];
+const SHIPPED = ['katex', 'd3-axis', 'd3-selection'];
 
 function notices(): string {
   const parts = [

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { scaleLinear } from 'd3-scale';
+import { scaleLinear } from './scales.ts';
 import { extent, tickable } from './plot-frame.ts';
 
 const ticks = (d: [number, number]): number => scaleLinear().domain(d).nice(5).ticks(5).length;

@@ -2,13 +2,13 @@
  * The common frame of every plot: an SVG sized to its container, margins, x/y scales, axes with units,
  * a title and a legend with colour-and-dash swatches. Plots draw their marks into `marks`.
  */
-import { scaleLinear, scaleLog, type ScaleLinear, type ScaleLogarithmic } from 'd3-scale';
 import { axisBottom, axisLeft } from 'd3-axis';
+import { scaleLinear, scaleLog, type Scale } from './scales.ts';
 import { select } from 'd3-selection';
 import { svgEl, setAttrs } from '../dom/svg.ts';
 import type { SeriesStyle } from './series-style.ts';
 
-export type Scale = ScaleLinear<number, number> | ScaleLogarithmic<number, number>;
+export type { Scale } from './scales.ts';
 
 export interface AxisSpec {
   label: string;
@@ -26,7 +26,7 @@ export interface PlotFrame {
   width: number;
   height: number;
   /** Set the domains and redraw axes, title and legend. */
-  layout(xDomain: [number, number], yDomain: [number, number], legend: { label: string; style: SeriesStyle }[], units?: { x?: string; y?: string }): void;
+  layout(xDomain: [number, number], yDomain: [number, number], legend: { label: string; style: SeriesStyle }[], units?: { x?: string; y?: string; yLabel?: string }): void;
 }
 
 const M = { left: 62, right: 14, top: 30, bottom: 40 };
@@ -63,10 +63,10 @@ export function createPlotFrame(container: HTMLElement, title: string, xAxis: Ax
       if (!observedWidth) observedWidth = root.clientWidth;
       const width = Math.max(240, Math.floor(observedWidth || 480));
       frame.width = width;
-      const key = `${width}|${xDomain.join()}|${yDomain.join()}|${legend.map((l) => l.label).join()}|${units.x ?? ''}|${units.y ?? ''}`;
+      const key = `${width}|${xDomain.join()}|${yDomain.join()}|${legend.map((l) => l.label).join()}|${units.x ?? ''}|${units.y ?? ''}|${units.yLabel ?? ''}`;
       frame.x.domain(tickable(xDomain, xAxis.scale === 'log')).range([M.left, width - M.right]);
       frame.y.domain(tickable(yDomain, yAxis.scale === 'log')).range([height - M.bottom, M.top]);
-      if (yAxis.scale !== 'log') (frame.y as ScaleLinear<number, number>).nice(5);
+      if (yAxis.scale !== 'log') frame.y.nice(5);
       if (key === lastKey) return; // same axes as last time: only the marks change
       lastKey = key;
       setAttrs(svg, { viewBox: `0 0 ${width} ${height}`, width, height });
@@ -74,12 +74,12 @@ export function createPlotFrame(container: HTMLElement, title: string, xAxis: Ax
       gx.setAttribute('transform', `translate(0 ${height - M.bottom})`);
       gy.setAttribute('transform', `translate(${M.left} 0)`);
       const ticksX = Math.max(2, Math.floor((width - M.left - M.right) / 80));
-      select(gx).call(axisBottom(frame.x as ScaleLinear<number, number>).ticks(ticksX, xAxis.scale === 'log' ? '~g' : undefined));
-      select(gy).call(axisLeft(frame.y as ScaleLinear<number, number>).ticks(5, yAxis.scale === 'log' ? '~g' : undefined));
+      select(gx).call(axisBottom(frame.x).ticks(ticksX, xAxis.scale === 'log' ? '~g' : undefined));
+      select(gy).call(axisLeft(frame.y).ticks(5, yAxis.scale === 'log' ? '~g' : undefined));
       setAttrs(xl, { x: (M.left + width - M.right) / 2, y: height - 6 });
       xl.textContent = axisText({ ...xAxis, unit: units.x ?? xAxis.unit });
       setAttrs(yl, { transform: `translate(14 ${(M.top + height - M.bottom) / 2}) rotate(-90)` });
-      yl.textContent = axisText({ ...yAxis, unit: units.y ?? yAxis.unit });
+      yl.textContent = axisText({ ...yAxis, label: units.yLabel ?? yAxis.label, unit: units.y ?? yAxis.unit });
       legendG.replaceChildren();
       let lx = width - M.right;
       for (let i = legend.length - 1; i >= 0; i--) {
