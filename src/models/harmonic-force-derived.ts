@@ -49,7 +49,7 @@ export function forcedDerived(p: ForcedParams): ForcedDerived {
   const wn = forcedNaturalFrequency(p);
   const X = steadyAmplitude(p);
   if (X === null) notes.push('At ζ = 0 and r = 1 the response grows without bound (xs = F̂ t sin(ωn t)/(2 m ωn)): X, M, phase, FT and TRf do not exist (nor the r = 1 point of frf).');
-  else if (!Number.isFinite(X)) notes.push('The steady amplitude X = M F̂/k is beyond the largest double (about 1.8e308 m) here: X, FT and the channel xs are absent (null), while x itself is finite.');
+  else if (!Number.isFinite(X)) notes.push('The steady amplitude X = M F̂/k is beyond the largest double (about 1.8e308 m) here: X, FT and the channel xs are absent, while x itself is finite.');
   const peak = resonancePeak(zeta, excitation);
   if (peak === null) notes.push(zeta === 0 ? 'Undamped: the peak of M is infinite at r = 1, so rPeak and Mpeak do not exist.' : 'For ζ ≥ 1/√2 the magnification has no peak at a finite r ≠ 0: rPeak and Mpeak do not exist.');
   if (zeta === 0) notes.push('Q = 1/(2ζ) does not exist for ζ = 0.');
