@@ -1,5 +1,6 @@
 /**
- * Browser tests on Debian's Chromium, run two ways: over http at a sub path (every spec), and from disk (file://,
+ * Browser tests on Debian's Chromium, run two ways: over http at a sub path (every spec; the product check on one
+ * page, as every other spec loads each page there), and from disk (file://,
  * as the unzipped offline build). Every page is the same code either way, so from disk runs what can differ
  * there: each page's generated product check (load, display settings, every export, the embed snippet, copy
  * link, the URL, play) and the built page set; the per-demo, accessibility, embedding (an http LMS parent),

@@ -2,7 +2,9 @@
  * Generated for every demo page: every product feature used once — display settings (themes, units), exports
  * (CSV, SVG, PNG), copy link, play/pause — with a CSP violation listener that must stay silent, no console error and
  * no request off the page's origin (the `log` fixture), the embed snippet (relative, never a local path), and a
- * slider followed by the URL. Runs over http and from file://: it is each page's check from disk.
+ * slider followed by the URL. It is each page's check from disk (file://, the unzipped build); over http it runs
+ * for one page only (free), since every other http spec already loads each page at the sub path and the page
+ * code is the same either way: what differs from disk is what this spec is for.
  */
 import { test, expect, settledQuery } from './fixtures.ts';
 import { demoPages } from './demo-pages.ts';
@@ -31,8 +33,9 @@ function parseCsv(text: string): string[][] {
 }
 
 for (const id of demoPages) {
-  test(`${id}: themes, units, exports, copy link and play raise no CSP violation`, async ({ page, log }) => {
+  test(`${id}: themes, units, exports, copy link and play raise no CSP violation`, async ({ page, log, baseURL }) => {
     void log;
+    test.skip(!!baseURL?.startsWith('http') && id !== 'free', 'over http the product check runs on one page; from disk on every page');
     await page.addInitScript(() => {
       (window as unknown as { cspViolations: string[] }).cspViolations = [];
       document.addEventListener('securitypolicyviolation', (e) => (window as unknown as { cspViolations: string[] }).cspViolations.push(`${e.violatedDirective} ${e.blockedURI}`));

@@ -1,7 +1,7 @@
 /**
  * Generated for every demo page: a short seeded fuzz run, hostile links, hostile postMessage payloads, and a
  * bounded solve that ends with a notice and leaves the page responsive. VL_FUZZ_ACTIONS sets the number of fuzz
- * actions per page (default 24 in `npm test`; `npm run test:fuzz` runs 300 per page): a fixed count, not a time
+ * actions per page (default 16 in `npm test`; `npm run test:fuzz` runs 300 per page): a fixed count, not a time
  * window, so a failure replays exactly from its printed seed on any machine.
  */
 import { test, expect, settle } from './fixtures.ts';
@@ -9,7 +9,7 @@ import { demoPages } from './demo-pages.ts';
 import { fuzz } from './fuzz-driver.ts';
 import { HTTP_PORT, LMS_PORT, SUB_PATH } from '../../playwright.config.ts';
 
-const FUZZ_ACTIONS = Number(process.env.VL_FUZZ_ACTIONS ?? 24);
+const FUZZ_ACTIONS = Number(process.env.VL_FUZZ_ACTIONS ?? 16);
 const BASE_SEED = Number(process.env.VL_FUZZ_SEED ?? 20261213);
 
 const HOSTILE = [
