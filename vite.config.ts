@@ -11,6 +11,7 @@ import { pagesPlugin, classicScriptsPlugin, katexWoff2Plugin } from './build/pag
 import { pageIds } from './build/page-list.ts';
 import { generatedPagesPlugin, writePages } from './build/generated-pages.ts';
 import { noticesPlugin } from './build/notices-plugin.ts';
+import { runtimeTextPlugin } from './build/runtime-text-plugin.ts';
 
 const root = import.meta.dirname;
 /** VL_DIST moves the output (e.g. to test one build while another is written); default dist/. */
@@ -41,7 +42,7 @@ for (const page of pageIds) {
 
 export default defineConfig({
   base: './',
-  plugins: [generatedPagesPlugin(), pagesPlugin(), classicScriptsPlugin(), katexWoff2Plugin(), noticesPlugin()],
+  plugins: [runtimeTextPlugin(), generatedPagesPlugin(), pagesPlugin(), classicScriptsPlugin(), katexWoff2Plugin(), noticesPlugin()],
   server: { open: false },
   build: { target: 'es2022', sourcemap: process.env.VL_SOURCEMAP === '1' },
   environments,

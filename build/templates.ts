@@ -1,6 +1,6 @@
 /** Static HTML of the site chrome, the demo pages and the gallery, rendered at build time. */
 import type { AnyDemo as DemoModel } from '../src/core/demo-model.ts';
-import { CATEGORY_TITLES, type Category } from '../src/core/demo-text.ts';
+import { CATEGORY_TITLES, type Category, type DemoText } from '../src/core/demo-text.ts';
 import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 
@@ -61,6 +61,13 @@ ${verificationBody()}
 ${footer()}`;
 }
 
+/** The "Try this" prompts, in the HTML (src/shell/teaching-panel.ts wires each button to its prompt's setting). */
+function tryThis(tries: NonNullable<DemoText['tryThis']>): string {
+  if (!tries.length) return '';
+  const items = tries.map((tt, i) => `<li><p>${esc(tt.text)}</p><button type="button" class="btn btn-try" data-try="${i}">${msg.setItUp}</button></li>`).join('');
+  return `<section class="try-this" aria-labelledby="try-h"><h2 id="try-h">${msg.tryThis}</h2><ol class="try-list">${items}</ol></section>`;
+}
+
 export function demoBody(model: DemoModel): string {
   const t = model.text;
   if (!t) throw new Error(`demo ${model.id} has no text`);
@@ -83,7 +90,7 @@ export function demoBody(model: DemoModel): string {
       <div id="scene" class="scene"></div>
       <div id="transport" class="transport"></div>
       <div id="plots" class="plots"></div>
-      <div id="teaching" class="teaching"></div>
+      <div id="teaching" class="teaching">${tryThis(t.tryThis ?? [])}</div>
     </section>
     <aside class="info">
       <section class="readouts-box" aria-labelledby="readouts-h"><h2 id="readouts-h">${msg.results}</h2><div id="readouts"></div></section>

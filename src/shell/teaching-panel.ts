@@ -9,17 +9,14 @@ import { symbolEl } from '../ui/symbol.ts';
 
 /** Returned: refresh the prompts' buttons for the current parameters (a button that would move a locked key is disabled). */
 export function teachingPanel(container: HTMLElement, model: DemoModel, setParams: (p: Params) => void, instructorHtml: string | null, locked: readonly string[] = []): (p: Params) => void {
+  // The prompts are in the page's HTML (build/templates.ts); their settings come from the demo's text.
   const tries = model.text?.tryThis ?? [];
   const buttons: [Params, HTMLButtonElement][] = [];
-  if (tries.length) {
-    const list = h('ol', { class: 'try-list' });
-    tries.forEach((tt, i) => {
-      const b = h('button', { type: 'button', class: 'btn btn-try', 'data-try': String(i) }, msg.setItUp);
-      b.addEventListener('click', () => setParams({ ...tt.params }));
-      buttons.push([{ ...tt.params }, b]);
-      list.append(h('li', {}, h('p', {}, tt.text), b));
-    });
-    container.append(h('section', { class: 'try-this', 'aria-labelledby': 'try-h' }, h('h2', { id: 'try-h' }, msg.tryThis), list));
+  for (const b of container.querySelectorAll<HTMLButtonElement>('button[data-try]')) {
+    const setting = tries[Number(b.dataset.try)]?.params;
+    if (!setting) continue;
+    b.addEventListener('click', () => setParams({ ...setting }));
+    buttons.push([{ ...setting }, b]);
   }
   if (instructorHtml) {
     // The instructor note is our own build-time HTML (a <template> in the page), cloned, never parsed from input.
