@@ -59,6 +59,24 @@ function weightedRms(n: number, v: Float64Array, sk: Float64Array): number {
 
 /** Solve y' = f(t, y) from t0 to tEnd (tEnd ≥ t0). */
 export function dopri5(f: Rhs, t0: number, y0: ArrayLike<number>, tEnd: number, opts: OdeOptions = {}): OdeSolution {
+  const stepper = dopri5Stepper(f, t0, y0, tEnd, opts);
+  stepper.advance(Infinity);
+  return stepper.solution();
+}
+
+/**
+ * A solve taken in slices: `advance(n)` makes at most n more step attempts (accepted or rejected) and says
+ * whether the solve is over (tEnd, an event, the step cap or a failure); `solution()` is what it has so far.
+ * The slices change nothing: the steps, and so every number, are those of one `dopri5` call (a test holds
+ * this), so a page can solve a long run a few milliseconds at a time and the CLI in one go.
+ */
+export interface Dopri5Stepper {
+  advance(attempts: number): boolean;
+  readonly done: boolean;
+  solution(): OdeSolution;
+}
+
+export function dopri5Stepper(f: Rhs, t0: number, y0: ArrayLike<number>, tEnd: number, opts: OdeOptions = {}): Dopri5Stepper {
   if (!(tEnd >= t0) || !Number.isFinite(t0) || !Number.isFinite(tEnd)) {
     throw new RangeError(`dopri5 integrates forward over a finite interval: got t0 = ${t0}, tEnd = ${tEnd}`);
   }
@@ -101,122 +119,152 @@ export function dopri5(f: Rhs, t0: number, y0: ArrayLike<number>, tEnd: number, 
   const denseLast = (tq: number, out: Float64Array): Float64Array => store.evalStep(store.count - 1, tq, out);
   let event: OdeEventHit | undefined;
 
-  outer: for (let s = 0; s < segEnds.length && !truncated && span > 0; s++) {
-    const seg = segBase + s;
-    const tSegEnd = segEnds[s];
-    if (tSegEnd <= t) continue;
-    rhs(t, y, k1, seg);
-    if (!finite(k1)) { truncated = `non-finite derivative at t = ${fmt(t)}`; break; }
-    if (!(h > 0)) h = initialStep(rhs, t, y, k1, tSegEnd - t, hMax, rtol, atol, seg, n);
-    let facold = 1e-4;
-    let reject = false;
-    let nonFinite = false;
-    let last = false;
-    while (!last) {
-      if (attempts >= maxSteps) {
-        truncated = `step cap of ${maxSteps} steps reached at t = ${fmt(t)}`;
-        break outer;
-      }
-      if (fixed !== undefined) h = fixed;
-      if (0.1 * h <= Math.abs(t) * UROUND * 10 || h < 1e-300) {
-        truncated = nonFinite
-          ? `non-finite state at t = ${fmt(t)}`
-          : `step size underflow at t = ${fmt(t)} (the solution may blow up there)`;
-        break outer;
-      }
-      const hProposal = h;
-      if (t + 1.01 * h - tSegEnd > 0) { h = tSegEnd - t; last = true; }
-      attempts++;
-      for (let i = 0; i < n; i++) ys[i] = y[i] + h * A21 * k1[i];
-      rhs(t + C2 * h, ys, k2, seg);
-      for (let i = 0; i < n; i++) ys[i] = y[i] + h * (A31 * k1[i] + A32 * k2[i]);
-      rhs(t + C3 * h, ys, k3, seg);
-      for (let i = 0; i < n; i++) ys[i] = y[i] + h * (A41 * k1[i] + A42 * k2[i] + A43 * k3[i]);
-      rhs(t + C4 * h, ys, k4, seg);
-      for (let i = 0; i < n; i++) ys[i] = y[i] + h * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i] + A54 * k4[i]);
-      rhs(t + C5 * h, ys, k5, seg);
-      for (let i = 0; i < n; i++) ys[i] = y[i] + h * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i] + A65 * k5[i]);
-      // The last step of a segment ends exactly on it, so its last stages see that segment's formula there.
-      const tNew = last ? tSegEnd : t + h;
-      rhs(tNew, ys, k6, seg);
-      for (let i = 0; i < n; i++) y1[i] = y[i] + h * (A71 * k1[i] + A73 * k3[i] + A74 * k4[i] + A75 * k5[i] + A76 * k6[i]);
-      rhs(tNew, y1, k7, seg);
-      for (let i = 0; i < n; i++) {
-        err[i] = h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
-        sk[i] = atol[i] + rtol * Math.max(Math.abs(y[i]), Math.abs(y1[i]));
-      }
-      const e = weightedRms(n, err, sk);
-      if (!Number.isFinite(e) || !finite(y1) || !finite(k7)) {
-        stats.rejected++;
-        nonFinite = true;
-        h *= 0.1;
-        if (fixed !== undefined || h <= 1e-13 * span) {
-          truncated = `non-finite state at t = ${fmt(t)}`;
-          break outer;
-        }
-        last = false;
-        reject = true;
-        continue;
-      }
-      // Step-size proposal: PI control (dopri5.f's "Lund stabilisation", β = 0.04), limited to [h/5, 10h].
-      const fac11 = Math.pow(e, EXPO1);
-      let fac = fac11 / Math.pow(facold, BETA);
-      fac = Math.max(1 / FAC2, Math.min(1 / FAC1, fac / SAFE));
-      let hNew = h / fac;
-      if (e <= 1 || fixed !== undefined) {
-        facold = Math.max(e, 1e-4);
-        stats.steps++;
-        const c = store.push(t, h);
-        for (let i = 0; i < n; i++) {
-          const ydiff = y1[i] - y[i];
-          const bspl = h * k1[i] - ydiff;
-          c[i] = y[i];
-          c[n + i] = ydiff;
-          c[2 * n + i] = bspl;
-          c[3 * n + i] = ydiff - h * k7[i] - bspl;
-          c[4 * n + i] = h * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * k7[i]);
-        }
-        y.set(y1);
-        k1.set(k7); // FSAL
-        const tOld = t;
-        t = tNew;
-        nonFinite = false;
-        event = locator?.afterStep(tOld, tNew, y, denseLast) ?? undefined;
-        if (event) {
-          t = event.t;
-          y.set(event.y);
-          break outer;
-        }
-        if (hNew > hMax) hNew = hMax;
-        if (reject) hNew = Math.min(hNew, h);
-        reject = false;
-        // A step shortened to land on a segment end says little about the next segment: keep the proposal.
-        h = last && h < hProposal ? Math.max(hNew, hProposal) : hNew;
-      } else {
-        hNew = h / Math.min(1 / FAC1, fac11 / SAFE);
-        reject = true;
-        last = false;
-        stats.rejected++;
-        h = hNew;
-      }
-    }
-  }
+  // The state of the loop over segments and steps, kept between slices.
+  let s = 0, inSegment = false, seg = 0, tSegEnd = tEnd;
+  let facold = 1e-4, reject = false, nonFinite = false, last = false;
+  let done = false;
 
-  const yEnd = Float64Array.from(y);
-  const tReached = t;
+  /** Start segment s (false: nothing left to do, or a failure). */
+  const startSegment = (): boolean => {
+    for (; s < segEnds.length; s++) {
+      seg = segBase + s;
+      tSegEnd = segEnds[s];
+      if (tSegEnd <= t) continue;
+      rhs(t, y, k1, seg);
+      if (!finite(k1)) { truncated = `non-finite derivative at t = ${fmt(t)}`; return false; }
+      if (!(h > 0)) h = initialStep(rhs, t, y, k1, tSegEnd - t, hMax, rtol, atol, seg, n);
+      facold = 1e-4;
+      reject = false;
+      nonFinite = false;
+      last = false;
+      inSegment = true;
+      return true;
+    }
+    return false;
+  };
+
+  /** One step attempt; false when the solve ends (the step cap, an underflow, a failure, an event). */
+  const attempt = (): boolean => {
+    if (attempts >= maxSteps) {
+      truncated = `step cap of ${maxSteps} steps reached at t = ${fmt(t)}`;
+      return false;
+    }
+    if (fixed !== undefined) h = fixed;
+    if (0.1 * h <= Math.abs(t) * UROUND * 10 || h < 1e-300) {
+      truncated = nonFinite
+        ? `non-finite state at t = ${fmt(t)}`
+        : `step size underflow at t = ${fmt(t)} (the solution may blow up there)`;
+      return false;
+    }
+    const hProposal = h;
+    if (t + 1.01 * h - tSegEnd > 0) { h = tSegEnd - t; last = true; }
+    attempts++;
+    for (let i = 0; i < n; i++) ys[i] = y[i] + h * A21 * k1[i];
+    rhs(t + C2 * h, ys, k2, seg);
+    for (let i = 0; i < n; i++) ys[i] = y[i] + h * (A31 * k1[i] + A32 * k2[i]);
+    rhs(t + C3 * h, ys, k3, seg);
+    for (let i = 0; i < n; i++) ys[i] = y[i] + h * (A41 * k1[i] + A42 * k2[i] + A43 * k3[i]);
+    rhs(t + C4 * h, ys, k4, seg);
+    for (let i = 0; i < n; i++) ys[i] = y[i] + h * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i] + A54 * k4[i]);
+    rhs(t + C5 * h, ys, k5, seg);
+    for (let i = 0; i < n; i++) ys[i] = y[i] + h * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i] + A65 * k5[i]);
+    // The last step of a segment ends exactly on it, so its last stages see that segment's formula there.
+    const tNew = last ? tSegEnd : t + h;
+    rhs(tNew, ys, k6, seg);
+    for (let i = 0; i < n; i++) y1[i] = y[i] + h * (A71 * k1[i] + A73 * k3[i] + A74 * k4[i] + A75 * k5[i] + A76 * k6[i]);
+    rhs(tNew, y1, k7, seg);
+    for (let i = 0; i < n; i++) {
+      err[i] = h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
+      sk[i] = atol[i] + rtol * Math.max(Math.abs(y[i]), Math.abs(y1[i]));
+    }
+    const e = weightedRms(n, err, sk);
+    if (!Number.isFinite(e) || !finite(y1) || !finite(k7)) {
+      stats.rejected++;
+      nonFinite = true;
+      h *= 0.1;
+      if (fixed !== undefined || h <= 1e-13 * span) {
+        truncated = `non-finite state at t = ${fmt(t)}`;
+        return false;
+      }
+      last = false;
+      reject = true;
+      return true;
+    }
+    // Step-size proposal: PI control (dopri5.f's "Lund stabilisation", β = 0.04), limited to [h/5, 10h].
+    const fac11 = Math.pow(e, EXPO1);
+    let fac = fac11 / Math.pow(facold, BETA);
+    fac = Math.max(1 / FAC2, Math.min(1 / FAC1, fac / SAFE));
+    let hNew = h / fac;
+    if (e <= 1 || fixed !== undefined) {
+      facold = Math.max(e, 1e-4);
+      stats.steps++;
+      const c = store.push(t, h);
+      for (let i = 0; i < n; i++) {
+        const ydiff = y1[i] - y[i];
+        const bspl = h * k1[i] - ydiff;
+        c[i] = y[i];
+        c[n + i] = ydiff;
+        c[2 * n + i] = bspl;
+        c[3 * n + i] = ydiff - h * k7[i] - bspl;
+        c[4 * n + i] = h * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * k7[i]);
+      }
+      y.set(y1);
+      k1.set(k7); // FSAL
+      const tOld = t;
+      t = tNew;
+      nonFinite = false;
+      event = locator?.afterStep(tOld, tNew, y, denseLast) ?? undefined;
+      if (event) {
+        t = event.t;
+        y.set(event.y);
+        return false;
+      }
+      if (hNew > hMax) hNew = hMax;
+      if (reject) hNew = Math.min(hNew, h);
+      reject = false;
+      // A step shortened to land on a segment end says little about the next segment: keep the proposal.
+      h = last && h < hProposal ? Math.max(hNew, hProposal) : hNew;
+      if (last) { inSegment = false; s++; }
+    } else {
+      hNew = h / Math.min(1 / FAC1, fac11 / SAFE);
+      reject = true;
+      last = false;
+      stats.rejected++;
+      h = hNew;
+    }
+    return true;
+  };
+
   return {
-    dimension: n,
-    t0,
-    tEnd,
-    tReached,
-    truncated,
-    stats,
-    event,
-    at(tq: number, out = new Float64Array(n)): Float64Array {
-      if (Number.isNaN(tq)) { out.fill(NaN); return out; }
-      if (store.count === 0 || tq >= tReached) { out.set(yEnd); return out; }
-      const tc = Math.max(tq, t0);
-      return store.evalStep(store.find(tc), tc, out);
+    get done() { return done; },
+    advance(budget) {
+      const stop = attempts + budget;
+      while (!done) {
+        if (truncated || !(span > 0)) { done = true; break; }
+        if (!inSegment && !startSegment()) { done = true; break; }
+        if (attempts >= stop && attempts < maxSteps) break;
+        if (!attempt()) done = true;
+      }
+      return done;
+    },
+    solution() {
+      const yEnd = Float64Array.from(y);
+      const tReached = t, count = store.count;
+      return {
+        dimension: n,
+        t0,
+        tEnd,
+        tReached,
+        truncated,
+        stats: { ...stats },
+        event,
+        at(tq: number, out = new Float64Array(n)): Float64Array {
+          if (Number.isNaN(tq)) { out.fill(NaN); return out; }
+          if (count === 0 || tq >= tReached) { out.set(yEnd); return out; }
+          const tc = Math.max(tq, t0);
+          return store.evalStep(Math.min(store.find(tc), count - 1), tc, out);
+        },
+      };
     },
   };
 }
