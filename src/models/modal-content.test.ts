@@ -43,3 +43,15 @@ describe('modalContent', () => {
     expect(modalContent(modes, w, M, [0, 0, 0], [0, 0, 0]).share).toEqual([0, 0, 0]);
   });
 });
+
+describe('modal energy shares beyond the doubles', () => {
+  it('a start whose energy overflows (ω²q² > 1.8e308) still has shares that sum to 1', () => {
+    const M = [[1e-6, 0], [0, 1e-6]];
+    const modes = [[1, 1], [1, -1]];
+    const c = modalContent(modes, [1e160, 2e160], M, [1, 0.5], [0, 0]);
+    expect(c.energy.some((e) => !Number.isFinite(e))).toBe(true); // the energies themselves overflow
+    expect(c.share.reduce((s, x) => s + x, 0)).toBeCloseTo(1, 12);
+    // q = (0.75, 0.25): shares ∝ ω²q² = 0.5625 : 0.25 (ω2 = 2ω1).
+    expect(c.share[0]).toBeCloseTo(0.5625 / 0.8125, 12);
+  });
+});

@@ -25,8 +25,21 @@ export function modalContent(
   const dq0 = modalCoordinates(modes, M, v0);
   const amplitude = q0.map((q, r) => Math.hypot(q, dq0[r] / w[r]));
   const energy = modes.map((phi, r) => 0.5 * quad(M, phi) * (w[r] * w[r] * q0[r] * q0[r] + dq0[r] * dq0[r]));
-  const total = energy.reduce((s, e) => s + e, 0);
-  return { q0, dq0, amplitude, energy, share: energy.map((e) => (total > 0 ? e / total : 0)) };
+  return { q0, dq0, amplitude, energy, share: shares(modes, w, M, q0, dq0) };
+}
+
+/**
+ * Er/ΣE from √Er = √(μr/2)·|(ωr qr, q̇r)| scaled by the largest before squaring, so that a start whose energy
+ * is beyond the doubles (k = 1e9 N/m on 1e-6 kg masses at the largest x0, v0) still has its shares.
+ */
+function shares(modes: readonly (readonly number[])[], w: readonly number[], M: Matrix, q0: readonly number[], dq0: readonly number[]): number[] {
+  const root = modes.map((phi, r) => Math.sqrt(0.5 * quad(M, phi)) * Math.hypot(w[r] * q0[r], dq0[r]));
+  const top = Math.max(...root);
+  if (!(top > 0)) return root.map(() => 0);
+  if (!Number.isFinite(top)) return root.map(() => NaN);
+  const sq = root.map((x) => (x / top) ** 2);
+  const total = sq.reduce((s, e) => s + e, 0);
+  return sq.map((e) => e / total);
 }
 
 /**

@@ -36,8 +36,9 @@ async function faults(page: Page): Promise<string[]> {
     const out: string[] = [];
     const layout = document.querySelector<HTMLElement>('.layout');
     // Notices may quote what was refused; the values the page shows may not.
-    const shown = [...(layout?.querySelectorAll<HTMLElement>('#scene, #plots, #readouts, #controls, .transport') ?? [])]
-      .map((e) => e.textContent ?? '').join('\n');
+    // Everything in the layout (the panels beside the plots too) and every box's value but one flagged invalid.
+    const boxes = [...(layout?.querySelectorAll<HTMLInputElement>('input:not([aria-invalid="true"])') ?? [])].map((i) => i.value);
+    const shown = `${layout?.textContent ?? ''}\n${boxes.join(' ')}`;
     for (const bad of [/\bNaN\b/, /Infinity/, /\bundefined\b/, /\bnull\b/]) {
       const m = bad.exec(shown);
       if (m) out.push(`text shows "${shown.slice(Math.max(0, m.index - 30), m.index + 20).replace(/\s+/g, ' ')}"`);

@@ -15,3 +15,12 @@ describe('rectangular section helper', () => {
     expect(r.h).toBeCloseTo(100, 10);
   });
 });
+
+describe('the equivalent rectangle at the valid extremes', () => {
+  it('stays finite where 12·I/A would underflow (I = 5e-324 m⁴, A = 1e3 m²)', () => {
+    const r = equivalentRectangle(1e3, 5e-324);
+    expect(Number.isFinite(r.h) && r.h > 0).toBe(true);
+    expect(Number.isFinite(r.b)).toBe(true);
+    expect((r.b * r.h) / 1e6).toBeCloseTo(1e3, 6);
+  });
+});

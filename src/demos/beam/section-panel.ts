@@ -11,6 +11,8 @@ import { beam, type BeamDerived, type BeamParams } from './definition.ts';
 
 const desc = (key: 'A' | 'I'): ParamDesc => beam.params.find((d) => d.key === key)!;
 
+const four = (x: number): string => String(Number(x.toPrecision(4)));
+
 /** A (m²) and I (m⁴) of a b × h rectangle given in mm. */
 export function rectangleSection(bMm: number, hMm: number): { A: number; I: number } {
   return { A: (bMm * hMm) / 1e6, I: (bMm * hMm ** 3) / 12 / 1e12 };
@@ -18,11 +20,14 @@ export function rectangleSection(bMm: number, hMm: number): { A: number; I: numb
 
 /** The b × h rectangle (mm) with this A and I. */
 export function equivalentRectangle(A: number, I: number): { b: number; h: number } {
-  const hM = Math.sqrt((12 * I) / A);
+  // Root by root: 12·I/A under- or overflows at valid extremes (I = 5e-324 m⁴ with A = 1e3 m²), h does not.
+  const hM = (Math.sqrt(12) * Math.sqrt(I)) / Math.sqrt(A);
   return { b: (A / hM) * 1e3, h: hM * 1e3 };
 }
 
-const four = (x: number): string => String(Number(x.toPrecision(4)));
+/** A box's text: the value to four digits, or empty where the rectangle's side is beyond the doubles. */
+const shown = (x: number): string => (Number.isFinite(x) && x > 0 ? four(x) : '');
+
 
 export const sectionPanel: PanelSpec<BeamParams, BeamDerived> = {
   id: 'section',
@@ -52,8 +57,17 @@ export const sectionPanel: PanelSpec<BeamParams, BeamDerived> = {
       const s = read();
       out.textContent = s ? `A = b·h = ${formatValue(s.A)} m², I = b·h³/12 = ${formatValue(s.I)} m⁴` : 'b and h must be positive numbers (mm).';
     };
+    // A box that does not hold a positive number says so (aria-invalid, as the parameter boxes do) and keeps
+    // what was typed for correction; the next valid value or parameter change clears it.
+    const flag = (): void => {
+      for (const i of [b.input, d.input]) {
+        const v = parseNumber(i.value);
+        if (v === null || !(v > 0)) i.setAttribute('aria-invalid', 'true'); else i.removeAttribute('aria-invalid');
+      }
+    };
     const commit = (): void => {
       const s = read();
+      flag();
       if (!s) { msg.textContent = 'b and h must be positive numbers in mm.'; return; }
       const bad = (['A', 'I'] as const).map((k) => checkValue(desc(k), s[k])).find((c) => !c.ok);
       if (bad && !bad.ok) { msg.textContent = bad.message; return; }
@@ -68,8 +82,11 @@ export const sectionPanel: PanelSpec<BeamParams, BeamDerived> = {
     return {
       update(p) {
         const r = equivalentRectangle(p.A, p.I);
-        if (document.activeElement !== b.input) b.input.value = four(r.b);
-        if (document.activeElement !== d.input) d.input.value = four(r.h);
+        for (const [i, v] of [[b.input, r.b], [d.input, r.h]] as const) {
+          if (document.activeElement === i) continue;
+          i.value = shown(v);
+          i.removeAttribute('aria-invalid');
+        }
         preview();
       },
     };

@@ -76,9 +76,10 @@ function modeRow(r: number, n: number, start: () => void): { el: HTMLElement; sh
     show(wr, phi, share) {
       w.textContent = formatValue(wr);
       f.textContent = formatValue(wr / (2 * Math.PI));
-      const s = Math.round(share * 1000) / 10;
-      pct.textContent = `${s} %`;
-      bar.style.width = `${Math.min(100, Math.max(0, share * 100))}%`;
+      // A share that cannot be computed (an energy beyond the doubles) is shown as absent, never as "NaN %".
+      const known = Number.isFinite(share);
+      pct.textContent = known ? `${Math.round(share * 1000) / 10} %` : '—';
+      bar.style.width = `${known ? Math.min(100, Math.max(0, share * 100)) : 0}%`;
       shape.set(phi, `Mode ${r + 1}: ${phi.map((x, i) => `φ${SUB[i + 1]} = ${formatValue(x, 3)}`).join(', ')}`);
     },
   };
