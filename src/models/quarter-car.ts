@@ -169,3 +169,48 @@ export function rmsOf(traj: Trajectory, channel: string, intervals = 20000): num
   }
   return Math.sqrt(Math.max(0, (s * h) / 3 / (t1 - t0)));
 }
+
+/** The ride panel's three numbers from one scan of the dense output (each `at` reads every channel at once). */
+export interface RideScan {
+  /** RMS body acceleration (m/s²) and RMS tire deflection (m), as rmsOf. */
+  accRms: number;
+  tireRms: number;
+  /** The first time the tire deflection exceeds `limit` (s), as firstLiftoff, or null. */
+  liftoff: number | null;
+}
+
+/**
+ * rmsOf(traj, 'bodyAcc'), rmsOf(traj, 'tireDefl') and firstLiftoff(traj, limit) in one pass over the same
+ * `intervals` (Simpson's rule; the lift-off bracketed on that grid, then bisected to machine precision): a
+ * third of the dense-output reads of the three separately, which were most of a quarter-car update.
+ */
+export function rideScan(traj: Trajectory, limit: number, intervals = 20000): RideScan {
+  const n = Math.max(2, intervals + (intervals % 2));
+  const t0 = traj.t0, t1 = traj.tReached;
+  const tire = (t: number): number => traj.at(t).tireDefl;
+  if (!(t1 > t0)) {
+    const f = traj.at(t0);
+    return { accRms: Math.abs(f.bodyAcc), tireRms: Math.abs(f.tireDefl), liftoff: f.tireDefl > limit ? t0 : null };
+  }
+  const h = (t1 - t0) / n;
+  let sa = 0, st = 0, liftoff: number | null = null;
+  for (let i = 0; i <= n; i++) {
+    const t = t0 + i * h;
+    const f = traj.at(t);
+    const w = i === 0 || i === n ? 1 : i % 2 ? 4 : 2;
+    sa += w * f.bodyAcc * f.bodyAcc;
+    st += w * f.tireDefl * f.tireDefl;
+    if (liftoff === null && f.tireDefl > limit) {
+      if (i === 0) { liftoff = t0; continue; }
+      let lo = t0 + (i - 1) * h, hi = t;
+      for (let k = 0; k < 200; k++) {
+        const mid = 0.5 * (lo + hi);
+        if (mid <= lo || mid >= hi) break; // adjacent doubles: the crossing is found to machine precision
+        if (tire(mid) > limit) hi = mid; else lo = mid;
+      }
+      liftoff = hi;
+    }
+  }
+  const rms = (sum: number): number => Math.sqrt(Math.max(0, (sum * h) / 3 / (t1 - t0)));
+  return { accRms: rms(sa), tireRms: rms(st), liftoff };
+}

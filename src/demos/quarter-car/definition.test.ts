@@ -6,7 +6,7 @@ import { defaults } from '../../core/param.ts';
 import { resolveParams } from '../../core/resolve.ts';
 import { sampleGrid } from '../../core/trajectory.ts';
 import { runSim } from '../../cli/sim.ts';
-import { firstLiftoff, quarterCarFrequencies, rmsOf, rmsOfSeries, staticTireDeflection } from '../../models/quarter-car.ts';
+import { firstLiftoff, quarterCarFrequencies, rideScan, rmsOf, rmsOfSeries, staticTireDeflection } from '../../models/quarter-car.ts';
 import { loadReference, sharedPath } from '../../../tests/support/shared-dir.ts';
 import { expectHeld, seriesError } from '../../../tests/support/reference-fixture.ts';
 
@@ -126,6 +126,19 @@ describe('quarter-car roads and odd inputs', () => {
     expect(traj.at(tl!).tireDefl).toBeCloseTo(limit, 8);
     expect(tl!).toBeGreaterThan(0.5);
     expect(firstLiftoff(quarterCar.solve(withP({ road: 'bump', Z: 0.001 })), limit)).toBeNull();
+  });
+
+  it('the panel\'s one-pass scan gives the three helpers\' answers', () => {
+    const limit = staticTireDeflection({ mBody: 2000, mWheel: 250, kSusp: 8e4, kTire: 8e5, cSusp: 1e4 });
+    for (const q of [{ road: 'bump', Z: 0.1, speed: 20 }, { road: 'bump', Z: 0.001 }, { road: 'random', speed: 30 }, { road: 'sine', speed: 25 }] as const) {
+      const traj = quarterCar.solve(withP(q));
+      const r = rideScan(traj, limit, 20000);
+      expect(r.accRms, q.road).toBe(rmsOf(traj, 'bodyAcc', 20000));
+      expect(r.tireRms, q.road).toBe(rmsOf(traj, 'tireDefl', 20000));
+      const tl = firstLiftoff(traj, limit, 'tireDefl', 20000);
+      if (tl === null) expect(r.liftoff).toBeNull();
+      else expect(Math.abs(r.liftoff! - tl)).toBeLessThanOrEqual(1e-12 * traj.tReached);
+    }
   });
 
   it('presets are valid, "original" is the reference car on a 1 m road, the cars have textbook frequencies', () => {

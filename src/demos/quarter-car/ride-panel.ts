@@ -1,12 +1,12 @@
 /**
  * The "Comfort and road holding" panel of quarter-car: the RMS body acceleration (ride comfort) and the RMS
- * tire deflection (road holding: the tire's load varies by k_t times it) over the run, from the trajectory
- * (rmsOf), the tire's static deflection, and the first time a real wheel would leave the road (firstLiftoff:
- * the tire stretched past its static deflection), with a button that shows that moment.
+ * tire deflection (road holding: the tire's load varies by k_t times it) over the run, the tire's static
+ * deflection, and the first time a real wheel would leave the road (the tire stretched past its static
+ * deflection), with a button that shows that moment — all from one scan of the trajectory (rideScan).
  */
 import type { PanelSpec } from '../../shell/panel.ts';
 import { formatValue } from '../../core/format.ts';
-import { firstLiftoff, quarterCarFrequencies, rmsOf, staticTireDeflection } from '../../models/quarter-car.ts';
+import { quarterCarFrequencies, rideScan, staticTireDeflection } from '../../models/quarter-car.ts';
 import { makeRoad } from '../../models/road-profile.ts';
 import { h } from '../../dom/html.ts';
 import type { QuarterCarDemoParams, QuarterCarDerived } from './params.ts';
@@ -69,9 +69,8 @@ export const ridePanel: PanelSpec<QuarterCarDemoParams, QuarterCarDerived> = {
       update(p, _d, traj) {
         const limit = staticTireDeflection(p);
         const n = scanSamples(p, traj.tReached - traj.t0);
-        const acc = rmsOf(traj, 'bodyAcc', n);
-        const tire = rmsOf(traj, 'tireDefl', n);
-        liftAt = firstLiftoff(traj, limit, 'tireDefl', n);
+        const { accRms: acc, tireRms: tire, liftoff } = rideScan(traj, limit, n);
+        liftAt = liftoff;
         c.acc.textContent = `${formatValue(acc, 3)} m/s²`;
         comfort.textContent = `For scale: on ISO 2631-1's comfort scale this reads "${comfortWord(acc)}" (the standard weights the acceleration by frequency; this value is unweighted).`;
         c.tire.textContent = mm(tire);
