@@ -76,6 +76,23 @@ export interface Dopri5Stepper {
   solution(): OdeSolution;
 }
 
+/** What a solve holds fixed: the problem, the options and the work arrays. */
+interface Setup {
+  f: Rhs; n: number; t0: number; tEnd: number; span: number;
+  rtol: number; atol: Float64Array; maxSteps: number; hMax: number; fixed: number | undefined;
+  segBase: number; segEnds: number[];
+  store: DenseStore; stats: SolveStats; locator: EventLocator | undefined;
+  y: Float64Array; y1: Float64Array; ys: Float64Array; sk: Float64Array; err: Float64Array;
+  k1: Float64Array; k2: Float64Array; k3: Float64Array; k4: Float64Array; k5: Float64Array; k6: Float64Array; k7: Float64Array;
+}
+
+/** What a solve carries from one slice to the next. */
+interface Loop {
+  t: number; h: number; attempts: number; truncated: false | string; event: OdeEventHit | undefined;
+  s: number; inSegment: boolean; seg: number; tSegEnd: number;
+  facold: number; reject: boolean; nonFinite: boolean; last: boolean; done: boolean;
+}
+
 export function dopri5Stepper(f: Rhs, t0: number, y0: ArrayLike<number>, tEnd: number, opts: OdeOptions = {}): Dopri5Stepper {
   if (!(tEnd >= t0) || !Number.isFinite(t0) || !Number.isFinite(tEnd)) {
     throw new RangeError(`dopri5 integrates forward over a finite interval: got t0 = ${t0}, tEnd = ${tEnd}`);
@@ -84,180 +101,44 @@ export function dopri5Stepper(f: Rhs, t0: number, y0: ArrayLike<number>, tEnd: n
   const span = tEnd - t0;
   const rtol = checkedRtol(opts.rtol ?? DEFAULT_RTOL);
   const atol = checkedAtol(opts.atol ?? DEFAULT_ATOL, n);
-  const maxSteps = opts.maxSteps ?? DEFAULT_MAX_STEPS;
   const hMax = opts.hMax !== undefined && opts.hMax > 0 ? Math.min(opts.hMax, span) : span;
   const fixed = opts.fixedStep;
   if (fixed !== undefined && !(fixed > 0)) throw new RangeError(`fixedStep must be > 0, got ${fixed}`);
   // The segment index counts the breakpoints ≤ t (as integrate.ts's segmentOf does): breakpoints ≤ t0 only
   // shift it, repeated ones give empty segments that are skipped.
   const sorted = (opts.breakpoints ?? []).filter((b) => Number.isFinite(b)).sort((a, b) => a - b);
-  const segBase = sorted.filter((b) => b <= t0).length;
-  const segEnds = [...sorted.filter((b) => b > t0 && b < tEnd), tEnd];
-
-  const store = new DenseStore(n);
-  const stats: SolveStats = { steps: 0, rejected: 0, evaluations: 0 };
   const y = Float64Array.from(y0);
-  const y1 = new Float64Array(n), ys = new Float64Array(n), sk = new Float64Array(n), err = new Float64Array(n);
-  const k1 = new Float64Array(n), k2 = new Float64Array(n), k3 = new Float64Array(n), k4 = new Float64Array(n);
-  const k5 = new Float64Array(n), k6 = new Float64Array(n), k7 = new Float64Array(n);
-  let t = t0;
-  let truncated: false | string = false;
-  let h = Math.min(Math.abs(opts.h0 ?? 0), hMax);
-  let attempts = 0;
-
-  const rhs = (tt: number, yy: Float64Array, out: Float64Array, seg: number): void => {
-    stats.evaluations++;
-    f(tt, yy, out, seg);
+  const arr = (): Float64Array => new Float64Array(n);
+  const c: Setup = {
+    f, n, t0, tEnd, span, rtol, atol, maxSteps: opts.maxSteps ?? DEFAULT_MAX_STEPS, hMax, fixed,
+    segBase: sorted.filter((b) => b <= t0).length, segEnds: [...sorted.filter((b) => b > t0 && b < tEnd), tEnd],
+    store: new DenseStore(n), stats: { steps: 0, rejected: 0, evaluations: 0 }, locator: undefined,
+    y, y1: arr(), ys: arr(), sk: arr(), err: arr(), k1: arr(), k2: arr(), k3: arr(), k4: arr(), k5: arr(), k6: arr(), k7: arr(),
   };
-  const finite = (v: Float64Array): boolean => {
-    for (let i = 0; i < n; i++) if (!Number.isFinite(v[i])) return false;
-    return true;
+  const st: Loop = {
+    t: t0, h: Math.min(Math.abs(opts.h0 ?? 0), hMax), attempts: 0, truncated: false, event: undefined,
+    s: 0, inSegment: false, seg: 0, tSegEnd: tEnd, facold: 1e-4, reject: false, nonFinite: false, last: false, done: false,
   };
-
-  if (!finite(y)) truncated = `non-finite initial state at t = ${fmt(t0)}`;
-  const locator = opts.event && !truncated ? new EventLocator(opts.event, t0, y, span) : undefined;
-  const denseLast = (tq: number, out: Float64Array): Float64Array => store.evalStep(store.count - 1, tq, out);
-  let event: OdeEventHit | undefined;
-
-  // The state of the loop over segments and steps, kept between slices.
-  let s = 0, inSegment = false, seg = 0, tSegEnd = tEnd;
-  let facold = 1e-4, reject = false, nonFinite = false, last = false;
-  let done = false;
-
-  /** Start segment s (false: nothing left to do, or a failure). */
-  const startSegment = (): boolean => {
-    for (; s < segEnds.length; s++) {
-      seg = segBase + s;
-      tSegEnd = segEnds[s];
-      if (tSegEnd <= t) continue;
-      rhs(t, y, k1, seg);
-      if (!finite(k1)) { truncated = `non-finite derivative at t = ${fmt(t)}`; return false; }
-      if (!(h > 0)) h = initialStep(rhs, t, y, k1, tSegEnd - t, hMax, rtol, atol, seg, n);
-      facold = 1e-4;
-      reject = false;
-      nonFinite = false;
-      last = false;
-      inSegment = true;
-      return true;
-    }
-    return false;
-  };
-
-  /** One step attempt; false when the solve ends (the step cap, an underflow, a failure, an event). */
-  const attempt = (): boolean => {
-    if (attempts >= maxSteps) {
-      truncated = `step cap of ${maxSteps} steps reached at t = ${fmt(t)}`;
-      return false;
-    }
-    if (fixed !== undefined) h = fixed;
-    if (0.1 * h <= Math.abs(t) * UROUND * 10 || h < 1e-300) {
-      truncated = nonFinite
-        ? `non-finite state at t = ${fmt(t)}`
-        : `step size underflow at t = ${fmt(t)} (the solution may blow up there)`;
-      return false;
-    }
-    const hProposal = h;
-    if (t + 1.01 * h - tSegEnd > 0) { h = tSegEnd - t; last = true; }
-    attempts++;
-    for (let i = 0; i < n; i++) ys[i] = y[i] + h * A21 * k1[i];
-    rhs(t + C2 * h, ys, k2, seg);
-    for (let i = 0; i < n; i++) ys[i] = y[i] + h * (A31 * k1[i] + A32 * k2[i]);
-    rhs(t + C3 * h, ys, k3, seg);
-    for (let i = 0; i < n; i++) ys[i] = y[i] + h * (A41 * k1[i] + A42 * k2[i] + A43 * k3[i]);
-    rhs(t + C4 * h, ys, k4, seg);
-    for (let i = 0; i < n; i++) ys[i] = y[i] + h * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i] + A54 * k4[i]);
-    rhs(t + C5 * h, ys, k5, seg);
-    for (let i = 0; i < n; i++) ys[i] = y[i] + h * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i] + A65 * k5[i]);
-    // The last step of a segment ends exactly on it, so its last stages see that segment's formula there.
-    const tNew = last ? tSegEnd : t + h;
-    rhs(tNew, ys, k6, seg);
-    for (let i = 0; i < n; i++) y1[i] = y[i] + h * (A71 * k1[i] + A73 * k3[i] + A74 * k4[i] + A75 * k5[i] + A76 * k6[i]);
-    rhs(tNew, y1, k7, seg);
-    for (let i = 0; i < n; i++) {
-      err[i] = h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
-      sk[i] = atol[i] + rtol * Math.max(Math.abs(y[i]), Math.abs(y1[i]));
-    }
-    const e = weightedRms(n, err, sk);
-    if (!Number.isFinite(e) || !finite(y1) || !finite(k7)) {
-      stats.rejected++;
-      nonFinite = true;
-      h *= 0.1;
-      if (fixed !== undefined || h <= 1e-13 * span) {
-        truncated = `non-finite state at t = ${fmt(t)}`;
-        return false;
-      }
-      last = false;
-      reject = true;
-      return true;
-    }
-    // Step-size proposal: PI control (dopri5.f's "Lund stabilisation", β = 0.04), limited to [h/5, 10h].
-    const fac11 = Math.pow(e, EXPO1);
-    let fac = fac11 / Math.pow(facold, BETA);
-    fac = Math.max(1 / FAC2, Math.min(1 / FAC1, fac / SAFE));
-    let hNew = h / fac;
-    if (e <= 1 || fixed !== undefined) {
-      facold = Math.max(e, 1e-4);
-      stats.steps++;
-      const c = store.push(t, h);
-      for (let i = 0; i < n; i++) {
-        const ydiff = y1[i] - y[i];
-        const bspl = h * k1[i] - ydiff;
-        c[i] = y[i];
-        c[n + i] = ydiff;
-        c[2 * n + i] = bspl;
-        c[3 * n + i] = ydiff - h * k7[i] - bspl;
-        c[4 * n + i] = h * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * k7[i]);
-      }
-      y.set(y1);
-      k1.set(k7); // FSAL
-      const tOld = t;
-      t = tNew;
-      nonFinite = false;
-      event = locator?.afterStep(tOld, tNew, y, denseLast) ?? undefined;
-      if (event) {
-        t = event.t;
-        y.set(event.y);
-        return false;
-      }
-      if (hNew > hMax) hNew = hMax;
-      if (reject) hNew = Math.min(hNew, h);
-      reject = false;
-      // A step shortened to land on a segment end says little about the next segment: keep the proposal.
-      h = last && h < hProposal ? Math.max(hNew, hProposal) : hNew;
-      if (last) { inSegment = false; s++; }
-    } else {
-      hNew = h / Math.min(1 / FAC1, fac11 / SAFE);
-      reject = true;
-      last = false;
-      stats.rejected++;
-      h = hNew;
-    }
-    return true;
-  };
+  if (!allFinite(y, n)) st.truncated = `non-finite initial state at t = ${fmt(t0)}`;
+  c.locator = opts.event && !st.truncated ? new EventLocator(opts.event, t0, y, span) : undefined;
 
   return {
-    get done() { return done; },
+    get done() { return st.done; },
     advance(budget) {
-      const stop = attempts + budget;
-      while (!done) {
-        if (truncated || !(span > 0)) { done = true; break; }
-        if (!inSegment && !startSegment()) { done = true; break; }
-        if (attempts >= stop && attempts < maxSteps) break;
-        if (!attempt()) done = true;
-      }
-      return done;
+      if (!st.done) run(c, st, budget);
+      return st.done;
     },
     solution() {
-      const yEnd = Float64Array.from(y);
-      const tReached = t, count = store.count;
+      const yEnd = Float64Array.from(c.y);
+      const tReached = st.t, count = c.store.count, store = c.store;
       return {
         dimension: n,
         t0,
         tEnd,
         tReached,
-        truncated,
-        stats: { ...stats },
-        event,
+        truncated: st.truncated,
+        stats: { ...c.stats },
+        event: st.event,
         at(tq: number, out = new Float64Array(n)): Float64Array {
           if (Number.isNaN(tq)) { out.fill(NaN); return out; }
           if (count === 0 || tq >= tReached) { out.set(yEnd); return out; }
@@ -267,6 +148,144 @@ export function dopri5Stepper(f: Rhs, t0: number, y0: ArrayLike<number>, tEnd: n
       };
     },
   };
+}
+
+function allFinite(v: Float64Array, n: number): boolean {
+  for (let i = 0; i < n; i++) if (!Number.isFinite(v[i])) return false;
+  return true;
+}
+
+/**
+ * The step loop, for at most `budget` more attempts. Everything it touches per step is a local here (loaded
+ * from and stored back to `st` once per slice): a loop over closure-captured variables ran at half the speed.
+ */
+function run(c: Setup, st: Loop, budget: number): void {
+  const { f, n, span, rtol, atol, maxSteps, hMax, fixed, segBase, segEnds, store, stats, locator } = c;
+  const { y, y1, ys, sk, err, k1, k2, k3, k4, k5, k6, k7 } = c;
+  let { t, h, attempts, truncated, event, s, inSegment, seg, tSegEnd, facold, reject, nonFinite, last } = st;
+  let done = false;
+  const stop = attempts + budget;
+  const rhs = (tt: number, yy: Float64Array, out: Float64Array, sg: number): void => {
+    stats.evaluations++;
+    f(tt, yy, out, sg);
+  };
+  const denseLast = (tq: number, out: Float64Array): Float64Array => store.evalStep(store.count - 1, tq, out);
+
+  outer: while (true) {
+    if (truncated || !(span > 0)) { done = true; break; }
+    if (!inSegment) {
+      // Start the next segment that is not empty.
+      for (; s < segEnds.length && segEnds[s] <= t; s++);
+      if (s >= segEnds.length) { done = true; break; }
+      seg = segBase + s;
+      tSegEnd = segEnds[s];
+      rhs(t, y, k1, seg);
+      if (!allFinite(k1, n)) { truncated = `non-finite derivative at t = ${fmt(t)}`; done = true; break; }
+      if (!(h > 0)) h = initialStep(rhs, t, y, k1, tSegEnd - t, hMax, rtol, atol, seg, n);
+      facold = 1e-4;
+      reject = false;
+      nonFinite = false;
+      last = false;
+      inSegment = true;
+    }
+    while (!last) {
+      if (attempts >= maxSteps) {
+        truncated = `step cap of ${maxSteps} steps reached at t = ${fmt(t)}`;
+        done = true;
+        break outer;
+      }
+      if (attempts >= stop) break outer; // the slice is used up: the next one goes on from here
+      if (fixed !== undefined) h = fixed;
+      if (0.1 * h <= Math.abs(t) * UROUND * 10 || h < 1e-300) {
+        truncated = nonFinite
+          ? `non-finite state at t = ${fmt(t)}`
+          : `step size underflow at t = ${fmt(t)} (the solution may blow up there)`;
+        done = true;
+        break outer;
+      }
+      const hProposal = h;
+      if (t + 1.01 * h - tSegEnd > 0) { h = tSegEnd - t; last = true; }
+      attempts++;
+      for (let i = 0; i < n; i++) ys[i] = y[i] + h * A21 * k1[i];
+      rhs(t + C2 * h, ys, k2, seg);
+      for (let i = 0; i < n; i++) ys[i] = y[i] + h * (A31 * k1[i] + A32 * k2[i]);
+      rhs(t + C3 * h, ys, k3, seg);
+      for (let i = 0; i < n; i++) ys[i] = y[i] + h * (A41 * k1[i] + A42 * k2[i] + A43 * k3[i]);
+      rhs(t + C4 * h, ys, k4, seg);
+      for (let i = 0; i < n; i++) ys[i] = y[i] + h * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i] + A54 * k4[i]);
+      rhs(t + C5 * h, ys, k5, seg);
+      for (let i = 0; i < n; i++) ys[i] = y[i] + h * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i] + A65 * k5[i]);
+      // The last step of a segment ends exactly on it, so its last stages see that segment's formula there.
+      const tNew = last ? tSegEnd : t + h;
+      rhs(tNew, ys, k6, seg);
+      for (let i = 0; i < n; i++) y1[i] = y[i] + h * (A71 * k1[i] + A73 * k3[i] + A74 * k4[i] + A75 * k5[i] + A76 * k6[i]);
+      rhs(tNew, y1, k7, seg);
+      for (let i = 0; i < n; i++) {
+        err[i] = h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
+        sk[i] = atol[i] + rtol * Math.max(Math.abs(y[i]), Math.abs(y1[i]));
+      }
+      const e = weightedRms(n, err, sk);
+      if (!Number.isFinite(e) || !allFinite(y1, n) || !allFinite(k7, n)) {
+        stats.rejected++;
+        nonFinite = true;
+        h *= 0.1;
+        if (fixed !== undefined || h <= 1e-13 * span) {
+          truncated = `non-finite state at t = ${fmt(t)}`;
+          done = true;
+          break outer;
+        }
+        last = false;
+        reject = true;
+        continue;
+      }
+      // Step-size proposal: PI control (dopri5.f's "Lund stabilisation", β = 0.04), limited to [h/5, 10h].
+      const fac11 = Math.pow(e, EXPO1);
+      let fac = fac11 / Math.pow(facold, BETA);
+      fac = Math.max(1 / FAC2, Math.min(1 / FAC1, fac / SAFE));
+      let hNew = h / fac;
+      if (e <= 1 || fixed !== undefined) {
+        facold = Math.max(e, 1e-4);
+        stats.steps++;
+        const cf = store.push(t, h);
+        for (let i = 0; i < n; i++) {
+          const ydiff = y1[i] - y[i];
+          const bspl = h * k1[i] - ydiff;
+          cf[i] = y[i];
+          cf[n + i] = ydiff;
+          cf[2 * n + i] = bspl;
+          cf[3 * n + i] = ydiff - h * k7[i] - bspl;
+          cf[4 * n + i] = h * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * k7[i]);
+        }
+        y.set(y1);
+        k1.set(k7); // FSAL
+        const tOld = t;
+        t = tNew;
+        nonFinite = false;
+        event = locator?.afterStep(tOld, tNew, y, denseLast) ?? undefined;
+        if (event) {
+          t = event.t;
+          y.set(event.y);
+          done = true;
+          break outer;
+        }
+        if (hNew > hMax) hNew = hMax;
+        if (reject) hNew = Math.min(hNew, h);
+        reject = false;
+        // A step shortened to land on a segment end says little about the next segment: keep the proposal.
+        h = last && h < hProposal ? Math.max(hNew, hProposal) : hNew;
+      } else {
+        hNew = h / Math.min(1 / FAC1, fac11 / SAFE);
+        reject = true;
+        last = false;
+        stats.rejected++;
+        h = hNew;
+      }
+    }
+    // The segment is done: the next one.
+    inSegment = false;
+    s++;
+  }
+  Object.assign(st, { t, h, attempts, truncated, event, s, inSegment, seg, tSegEnd, facold, reject, nonFinite, last, done });
 }
 
 /**
