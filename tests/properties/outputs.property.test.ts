@@ -48,9 +48,11 @@ for (const model of demos) {
     if (model.kind === 'time') {
       it('solve() is finite on [0, tReached] or a clean truncation, for any valid parameters', () => {
         const budget: Budget = { expensive: EXPENSIVE };
+        // friction's solve locates every stick and slip on its way (up to the step cap at extreme settings): 200
+        // of its cases took 20 s here, a third of the test's minute on a busy machine, so it draws 60.
         check(fc.property(modelParamsArb(model), (p) => {
           for (const traj of boundedSolves(model, p, budget)) checkTrajectory(model, p, traj);
-        }), runs(200));
+        }), runs(model.id === 'friction' ? 60 : 200));
       }, TIMEOUT);
     }
 
