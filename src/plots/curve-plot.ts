@@ -4,11 +4,21 @@
  */
 import { createPlotFrame, extent } from './plot-frame.ts';
 import { linePath } from './line-path.ts';
+import { labelPlacer } from './label-place.ts';
 import { FAINT, seriesStyle, type SeriesStyle } from './series-style.ts';
 import { svgEl } from '../dom/svg.ts';
 import type { Curve, CurvePlotSpec } from './plot-types.ts';
 import type { PlotData, PlotView } from './plot-view.ts';
 import { unitView, SI_UNITS } from '../core/display-units.ts';
+
+/** The guide labels' row at the top of a plot, px. */
+const GUIDE_ROW = 16;
+
+/** The top of a domain raised so that a share `frac` of the (new) axis height lies above the old top. */
+function headroom([lo, hi]: [number, number], log: boolean, frac: number): number {
+  if (log) return lo > 0 && hi > lo ? hi * (hi / lo) ** (frac / (1 - frac)) : hi;
+  return hi + ((hi - lo) * frac) / (1 - frac);
+}
 
 function styleOf(c: Curve, i: number): SeriesStyle {
   if (c.style === 'faint') return FAINT;
@@ -35,30 +45,47 @@ export function curvePlot(container: HTMLElement, spec: CurvePlotSpec): PlotView
       const xd0 = spec.xDomain?.(data.params);
       const yd0 = spec.yDomain?.(data.params);
       const xd: [number, number] = xd0 ? [xd0[0] * fx, xd0[1] * fx] : extent(curves.flatMap((c) => Array.from(c.x, (v) => v * fx)), 0, logX);
+      const guides = spec.guides?.(data.params, data.derived) ?? [];
       const yd: [number, number] = yd0 ? [yd0[0] * fy, yd0[1] * fy] : extent([...curves.flatMap((c) => Array.from(c.y, (v) => v * fy)), ...markers.map((m) => m.y * fy)], 0.08, logY);
+      // Guide labels run along the top: an automatic axis keeps a row free for them above the curves.
+      if (!yd0 && guides.length) yd[1] = headroom(yd, logY, GUIDE_ROW / (f.height - 70));
       const legend = curves.map((c, i) => ({ c, i })).filter(({ c }) => c.label && c.style !== 'faint').map(({ c, i }) => ({ label: c.label!, style: styleOf(c, i) }));
-      f.layout(xd, yd, legend, { x: ux.unit, y: uy.unit });
+      f.layout(xd, yd, legend, { x: ux.unit, y: uy.unit, yLabel: spec.yLabel?.(data.params) });
       curvesG.replaceChildren();
       curves.forEach((c, i) => {
         const st = styleOf(c, i);
         svgEl('path', { d: linePath(c.x, c.y, f.x, f.y, fx, fy), stroke: st.color, 'stroke-dasharray': st.dash, 'stroke-width': st.width, fill: 'none', class: c.style === 'faint' ? 'series-faint' : 'series' }, curvesG);
       });
       guidesG.replaceChildren();
-      for (const g of spec.guides?.(data.params, data.derived) ?? []) {
+      // Labels go where they cover no other label, inside the plotting area, or are dropped (label-place.ts).
+      const [xl, xr] = f.x.range(), [bottom, top] = f.y.range();
+      const labels = labelPlacer({ x0: xl, y0: top, x1: xr, y1: bottom });
+      for (const g of guides) {
         const x = f.x(g.x * fx);
         if (!Number.isFinite(x)) continue;
-        svgEl('line', { class: 'guide-line', x1: x, x2: x, y1: f.y.range()[0], y2: f.y.range()[1] }, guidesG);
-        const t = svgEl('text', { class: 'guide-label', x: x + 3, y: f.y.range()[1] + 10 }, guidesG);
+        svgEl('line', { class: 'guide-line', x1: x, x2: x, y1: bottom, y2: top }, guidesG);
+        // Along the top, beside its line; a second row when two lines are close.
+        const spot = labels.place([top + 10, top + 23].flatMap((y) => [{ x: x + 3, y, anchor: 'start' as const }, { x: x - 3, y, anchor: 'end' as const }]), g.label, 11);
+        if (!spot) continue;
+        const t = svgEl('text', { class: 'guide-label', x: spot.x, y: spot.y, 'text-anchor': spot.anchor }, guidesG);
         t.textContent = g.label;
       }
       markersG.replaceChildren();
       for (const m of markers) {
         const x = f.x(m.x * fx), y = f.y(m.y * fy);
         if (!Number.isFinite(x) || !Number.isFinite(y)) continue;
-        svgEl('circle', { class: 'marker', cx: x, cy: y, r: 5.5 }, markersG);
+        const dot = svgEl('circle', { class: 'marker', cx: x, cy: y, r: 5.5 }, markersG);
+        if (m.series !== undefined) dot.style.fill = seriesStyle(m.series).color;
         if (m.label) {
-          const t = svgEl('text', { class: 'marker-label', x: x + 8, y: y - 8 }, markersG);
+          // Up and to the right of the dot, else up-left, down-right, down-left.
+          const spot = labels.place([
+            { x: x + 8, y: y - 8, anchor: 'start' }, { x: x - 8, y: y - 8, anchor: 'end' },
+            { x: x + 8, y: y + 18, anchor: 'start' }, { x: x - 8, y: y + 18, anchor: 'end' },
+          ], m.label);
+          const t = svgEl('text', { class: 'marker-label', x: spot?.x ?? x, y: spot?.y ?? y, 'text-anchor': spot?.anchor ?? 'start' }, markersG);
+          // Kept in the DOM after its dot (the data table and tests read it), shown only where it fits.
           t.textContent = m.label;
+          if (!spot) t.setAttribute('display', 'none');
         }
       }
       markersG.dataset.count = String(markers.length);

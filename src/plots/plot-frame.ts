@@ -7,6 +7,7 @@ import { scaleLinear, scaleLog, type Scale } from './scales.ts';
 import { select } from 'd3-selection';
 import { svgEl, setAttrs } from '../dom/svg.ts';
 import type { SeriesStyle } from './series-style.ts';
+import { thinLogLabels } from './log-labels.ts';
 
 export type { Scale } from './scales.ts';
 
@@ -76,6 +77,7 @@ export function createPlotFrame(container: HTMLElement, title: string, xAxis: Ax
       const ticksX = Math.max(2, Math.floor((width - M.left - M.right) / 80));
       select(gx).call(axisBottom(frame.x).ticks(ticksX, xAxis.scale === 'log' ? '~g' : undefined));
       select(gy).call(axisLeft(frame.y).ticks(5, yAxis.scale === 'log' ? '~g' : undefined));
+      if (yAxis.scale === 'log') thinLogLabels(gy, frame.y);
       setAttrs(xl, { x: (M.left + width - M.right) / 2, y: height - 6 });
       xl.textContent = axisText({ ...xAxis, unit: units.x ?? xAxis.unit });
       setAttrs(yl, { transform: `translate(14 ${(M.top + height - M.bottom) / 2}) rotate(-90)` });

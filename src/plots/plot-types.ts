@@ -46,6 +46,8 @@ export interface Marker {
   x: number;
   y: number;
   label?: string;
+  /** The series whose curve the marker is on: drawn in its colour (else the plots' marker colour). */
+  series?: number;
 }
 
 export interface CurvePlotSpec<P extends Params = Params, D extends DerivedValues = DerivedValues> {
@@ -54,6 +56,8 @@ export interface CurvePlotSpec<P extends Params = Params, D extends DerivedValue
   title: string;
   x: AxisSpec;
   y: AxisSpec;
+  /** The y axis label when it depends on the parameters (a signed amplitude or its magnitude); else y.label. */
+  yLabel?: (p: P) => string;
   curves: (p: P, d: Derived<D>) => Curve[];
   markers?: (p: P, d: Derived<D>) => Marker[];
   /** Vertical guide lines (e.g. natural frequencies). */

@@ -7,6 +7,9 @@ import type { TimePlotSpec } from './plot-types.ts';
 import type { PlotData, PlotView } from './plot-view.ts';
 import { unitView, SI_UNITS } from '../core/display-units.ts';
 
+/** Vertical distance between two series' direct labels, px. */
+const TAG_GAP = 16;
+
 export function timePlot(container: HTMLElement, spec: TimePlotSpec): PlotView {
   const f = createPlotFrame(container, spec.title, { label: 'Time', unit: 's' }, spec.y);
   f.root.dataset.plot = spec.id;
@@ -60,8 +63,11 @@ export function timePlot(container: HTMLElement, spec: TimePlotSpec): PlotView {
         if (Number.isFinite(yv)) ys.push({ i, y: yv });
       });
       if (tags.length) {
+        // A line of 12 px bold text with its halo apart, and the stack kept above the x axis.
         ys.sort((a, b) => a.y - b.y);
-        for (let k = 1; k < ys.length; k++) ys[k].y = Math.max(ys[k].y, ys[k - 1].y + 13);
+        for (let k = 1; k < ys.length; k++) ys[k].y = Math.max(ys[k].y, ys[k - 1].y + TAG_GAP);
+        const floor = f.y.range()[0] - 6;
+        for (let k = ys.length - 1; k >= 0; k--) ys[k].y = Math.min(ys[k].y, k === ys.length - 1 ? floor : ys[k + 1].y - TAG_GAP);
         const right = x > (f.x.range()[0] + f.x.range()[1]) / 2;
         for (const t of tags) t.style.display = 'none';
         for (const { i, y } of ys) {

@@ -1,6 +1,7 @@
 /** The scene's SVG: a fixed-size viewBox that scales to its box, with shared defs (the hatch pattern). */
 import { svgEl } from '../dom/svg.ts';
 import { uid } from '../dom/html.ts';
+import { keepTextReadable } from './readable-text.ts';
 
 export interface Stage {
   svg: SVGSVGElement;
@@ -20,5 +21,6 @@ export function createStage(container: HTMLElement, width: number, height: numbe
   svgEl('line', { x1: 0, y1: 0, x2: 0, y2: 8, class: 'hatch-line' }, pat);
   const layer = svgEl('g', {}, svg);
   container.replaceChildren(svg);
+  keepTextReadable(svg, width, height);
   return { svg, layer, width, height, hatch: `url(#${id})` };
 }

@@ -14,7 +14,7 @@ import { createStage } from '../scene/stage.ts';
 import { controlsPanel, type ControlsPanel } from '../ui/controls-panel.ts';
 import { notices as noticesArea } from '../ui/notices.ts';
 import { readouts as readoutsView, type Readouts } from '../ui/readouts.ts';
-import { transport as transportBar } from '../ui/transport.ts';
+import { STEPS_PER_RUN, transport as transportBar } from '../ui/transport.ts';
 import { createClock } from './clock.ts';
 import type { AnyView } from './demo-view.ts';
 import { buildPlots } from './build-plots.ts';
@@ -85,7 +85,7 @@ export function mountDemo(view: AnyView): DemoHandle {
   const describe = liveDescription(need('scene-description'));
   const bar = transportBar({
     togglePlay: () => { if (clock.playing()) clock.pause(); else clock.play(); showClock(); writeState(); },
-    step: (dir) => { clock.pause(); showTime(solved.t + dir * solved.traj.tEnd / 400); },
+    step: (dir) => { clock.pause(); showTime(solved.t + dir * solved.traj.tEnd / STEPS_PER_RUN); },
     seek: (nt) => { clock.pause(); showTime(nt); },
     setSpeed: (s) => clock.setSpeed(s),
     setLoop: (on) => clock.setLoop(on),

@@ -1,7 +1,7 @@
 // @vitest-environment jsdom
 /** The clock says when it is not real time, with the true factor at the chosen speed (issue 17). */
 import { describe, expect, it } from 'vitest';
-import { rateText, transport } from './transport.ts';
+import { formatTime, rateText, STEPS_PER_RUN, transport } from './transport.ts';
 import coupledView from '../demos/coupled-pendulums/view.ts';
 import beamView from '../demos/beam/view.ts';
 import { defaults } from '../core/param.ts';
@@ -51,5 +51,25 @@ describe('transport: the clock label', () => {
     const rate = beamView.playbackRate!(p, beamView.model.derive(p));
     expect(rate).toBeLessThan(1);
     expect(rateText(rate)).toMatch(/^time runs \d+(\.\d+)?× slower than real$/);
+  });
+});
+
+describe('transport: the time readout', () => {
+  it('shows every step (tEnd/400): 0.0125 s on a 5 s run reads 0.013 s, not 0.01 s', () => {
+    expect(formatTime(0.0125, 5)).toBe('0.013 s');
+    expect(formatTime(0.025, 5)).toBe('0.025 s');
+    expect(formatTime(0, 10)).toBe('0.000 s');
+    expect(formatTime(40, 80)).toBe('40.00 s');
+    expect(formatTime(2.5, 1000)).toBe('2.5 s');
+    // A beam's run of three periods (0.37 s) in ms, a kilohertz mode's in µs.
+    expect(formatTime(0.01227, 0.368)).toBe('12.27 ms');
+    expect(formatTime(1e-4, 3e-4)).toBe('100.00 µs');
+  });
+
+  it('consecutive steps always read differently, at any duration', () => {
+    for (const end of [3e-5, 4e-4, 0.05, 0.368, 1, 5, 7.3, 30, 80, 200, 1000]) {
+      const texts = Array.from({ length: STEPS_PER_RUN + 1 }, (_, i) => formatTime((i * end) / STEPS_PER_RUN, end));
+      expect(new Set(texts).size, `end ${end}`).toBe(texts.length);
+    }
   });
 });

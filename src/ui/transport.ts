@@ -96,8 +96,21 @@ export function rateText(rate: number, speed = 1): string {
   return f > 1 ? `time runs ${formatValue(f, 3)}× faster than real` : `time runs ${formatValue(1 / f, 3)}× slower than real`;
 }
 
-/** The scrubber time with the digits its duration needs: "1.23 s", "45.6 s", "1.21 ms" for a beam's period. */
+/**
+ * Steps per run of the step buttons: the shell steps by tEnd/STEPS_PER_RUN (src/shell/mount-demo.ts), and the
+ * readout shows enough digits for one step to be seen.
+ */
+export const STEPS_PER_RUN = 400;
+
+/**
+ * The scrubber time in the unit its duration needs (s, ms below 1 s, µs below 1 ms) with one digit more than
+ * the step (tEnd/400) needs, so every step shows and reads evenly: "0.013 s" after one step of a 5 s run
+ * (0.0125 s), "12.27 ms" for a beam's 0.37 s, "2.5 s" for 1000 s.
+ */
 export function formatTime(t: number, end: number): string {
-  if (end < 0.1) return `${(t * 1000).toFixed(end < 0.01 ? 3 : 2)} ms`;
-  return `${t.toFixed(t < 10 ? 2 : 1)} s`;
+  if (!(end > 0) || !Number.isFinite(end)) return `${t.toFixed(2)} s`;
+  const [unit, f] = end < 1e-3 ? ['µs', 1e6] : end < 1 ? ['ms', 1e3] : ['s', 1];
+  const step = (end * f) / STEPS_PER_RUN;
+  const digits = Math.min(6, Math.max(0, Math.ceil(-Math.log10(step) - 1e-9)) + 1);
+  return `${(t * f).toFixed(digits)} ${unit}`;
 }

@@ -86,17 +86,22 @@ async function yValue(page: Page, plot: string, y: number): Promise<number> {
   return (y - y0) / (y1 - y0);
 }
 
-test('tuned: the Ω marker sits at X1 = 0 and |X2| = k1/k2 static deflections', async ({ page, log }) => {
+test('tuned: the Ω marker sits at X1 = 0 and X2 = −k1/k2 static deflections (signed: in antiphase with the force)', async ({ page, log }) => {
   void log;
   await openDemo(page, 'absorber', 't=0');
   await page.locator('[data-preset="tuned"]').click();
   const [m1] = await markers(page, 'frf1');
   expect(Math.abs(m1.cy - (await yPixel(page, 'frf1', 0)))).toBeLessThan(1);
   const [m2] = await markers(page, 'frf2');
-  expect(Math.abs(m2.cy - (await yPixel(page, 'frf2', 200 / 40)))).toBeLessThan(1);
+  expect(Math.abs(m2.cy - (await yPixel(page, 'frf2', -200 / 40)))).toBeLessThan(1);
+  // c2 = 0: the note says the amplitudes are signed, and so do the plots (an axis below zero, no bars).
+  await expect(page.locator('.readout-notes')).toContainText('signed');
+  expect(await yPixel(page, 'frf1', -1)).toBeGreaterThan(await yPixel(page, 'frf1', 0));
+  await expect(page.locator('[data-plot="frf1"] .axis-label').nth(1)).toHaveText('X₁ / (F₀/k₁)');
+  await expect(page.locator('[data-plot="frf1"] .axis-y .tick').first()).toContainText('−');
 });
 
-test('the Ω marker moves with Ω, and off the axis it stays at the top with its value', async ({ page, log }) => {
+test('the Ω marker moves with Ω, and off the axis it stays at the edge with its value', async ({ page, log }) => {
   void log;
   await openDemo(page, 'absorber');
   const x0 = (await markers(page, 'frf1'))[0].cx;
@@ -106,10 +111,13 @@ test('the Ω marker moves with Ω, and off the axis it stays at the top with its
   expect(x1).toBeGreaterThan(x0 + 20);
   await setNumber(page, 'Omega', '5');
   expect((await markers(page, 'frf1'))[0].cx).toBeLessThan(x0);
-  // Near the pair's first natural frequency the undamped amplitude is off the axis: held at the top, labelled.
+  // Near the pair's first natural frequency the undamped amplitude is off the axis: held at the edge, labelled.
+  // Just above ω1 = 11.327 rad/s it is large and negative (in antiphase with the force): the bottom edge.
   await setNumber(page, 'Omega', '11.33');
   const [m] = await markers(page, 'frf1');
-  expect(m.label).toMatch(/^↑ \d/);
+  expect(m.label).toMatch(/^↓ −\d/);
+  await setNumber(page, 'Omega', '11.32');
+  expect((await markers(page, 'frf1'))[0].label).toMatch(/^↑ \d/);
   // Beyond Ω/ωp = 2 there is no marker.
   await setNumber(page, 'Omega', '29');
   expect(await markers(page, 'frf1')).toHaveLength(0);

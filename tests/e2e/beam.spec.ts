@@ -154,7 +154,9 @@ test('scrubbing changes the deflection: w = a·φn(x)·q(t), the tip following q
     expect(pts[0][1]).toBeCloseTo(150, 1);
   }
   expect(seen.size).toBe(3);
-  await expect(page.locator('.beam-caption-2')).toContainText(/t = [\d.]+ ms/);
+  // One clock: the transport's readout, in ms for this 0.37 s run (the caption has none of its own).
+  await expect(page.locator('.time-readout')).toHaveText(/^t = \d+\.\d\d ms$/);
+  await expect(page.locator('.beam-caption-2')).not.toContainText('t =');
 });
 
 test('superposition: the amplitude sliders change the drawn shape and stay in the link', async ({ page, log }) => {

@@ -188,3 +188,25 @@ test('the assignment link locks the pendulums and the start, not the k students 
   await expect(page.locator('input.slider[data-key="L"]')).toBeDisabled();
   expect((await demoState(page)).params.tEnd).toBe(160);
 });
+
+test('the energy plot\'s direct labels (E₁, E₂, Eₛ) stand clear of each other and inside the plot, at every time', async ({ page, log }) => {
+  void log;
+  await openDemo(page, 'coupled-pendulums', 't=0');
+  for (const t of [0, 20, 40, 79]) {
+    const r = await page.evaluate((tt) => {
+      window.vibrationLab!.setTime(tt);
+      return [...document.querySelectorAll('[data-plot] .direct-label')].filter((e) => (e as SVGElement).style.display !== 'none').map((e) => {
+        const b = e.getBoundingClientRect(), svg = e.closest('svg')!.getBoundingClientRect();
+        return { plot: e.closest('[data-plot]')!.getAttribute('data-plot'), top: b.top, bottom: b.bottom, left: b.left, right: b.right, inside: b.bottom <= svg.bottom && b.top >= svg.top };
+      });
+    }, t);
+    for (const a of r) expect(a.inside, `t = ${t}`).toBe(true);
+    for (let i = 0; i < r.length; i++) {
+      for (let j = i + 1; j < r.length; j++) {
+        const a = r[i], b = r[j];
+        if (a.plot !== b.plot || a.right <= b.left || b.right <= a.left) continue;
+        expect(Math.min(a.bottom, b.bottom) - Math.max(a.top, b.top), `t = ${t}: ${a.plot} labels ${i}, ${j}`).toBeLessThanOrEqual(0);
+      }
+    }
+  }
+});

@@ -112,3 +112,21 @@ test('over the top: motion is rotation, θ keeps increasing (not wrapped), the b
   await settle(page);
   expect((await frameAt(page, 10)).theta).toBeLessThan(-4 * 2 * Math.PI);
 });
+
+test('near the top (θ0 = 3.14159) the period marker is on the exact curve (log axis) and its label inside the plot', async ({ page, log }) => {
+  void log;
+  await openDemo(page, 'pendulum', 'theta0=3.14159&t=0');
+  await expect(page.locator('[data-plot="period"] .marker-label')).toHaveText('T/T₀ = 9.5');
+  const r = await page.locator('[data-plot="period"]').evaluate((fig) => {
+    const svg = fig.querySelector('svg')!;
+    const dot = svg.querySelector('circle.marker')!;
+    const cx = Number(dot.getAttribute('cx')), cy = Number(dot.getAttribute('cy'));
+    // The exact curve is the first series; its point nearest the dot.
+    const pts = [...(svg.querySelector('path.series')!.getAttribute('d') ?? '').matchAll(/[ML]([-\d.]+),([-\d.]+)/g)].map((m) => [Number(m[1]), Number(m[2])]);
+    const gap = Math.min(...pts.map(([x, y]) => Math.hypot(x - cx, y - cy)));
+    const box = svg.getBoundingClientRect(), lab = svg.querySelector('.marker-label')!.getBoundingClientRect();
+    return { gap, inside: lab.left >= box.left && lab.right <= box.right && lab.top >= box.top && lab.bottom <= box.bottom };
+  });
+  expect(r.gap).toBeLessThan(3);
+  expect(r.inside).toBe(true);
+});

@@ -206,3 +206,43 @@ test('the comfort note follows the RMS acceleration', async ({ page, log }) => {
   await expect(page.locator('[data-ride="comfort"]')).toContainText('extremely uncomfortable');
   expect(calm).not.toContain('extremely');
 });
+
+test('frequency response at Ω = 6: each Ω dot in its curve\'s colour, and the ω labels above the curves', async ({ page, log }) => {
+  void log;
+  await openDemo(page, 'quarter-car', 'road=sine&Omega=6&t=0');
+  const r = await page.locator('[data-plot="frf"]').evaluate((fig) => {
+    const strokes = [...fig.querySelectorAll('path.series')].map((p) => p.getAttribute('stroke'));
+    const fills = [...fig.querySelectorAll('.markers circle')].map((c) => (c as SVGElement).style.fill);
+    // The highest point of any curve (smallest y) and the lowest edge of the guide labels.
+    const ys = [...fig.querySelectorAll('path.series')].flatMap((p) => [...(p.getAttribute('d') ?? '').matchAll(/[ML][-\d.]+,([-\d.]+)/g)].map((m) => Number(m[1])));
+    const labels = [...fig.querySelectorAll('.guide-label')].map((t) => (t as SVGGraphicsElement).getBBox());
+    return { strokes, fills, top: Math.min(...ys), labelBottom: Math.max(...labels.map((b) => b.y + b.height)), n: labels.length };
+  });
+  expect(r.fills).toEqual(r.strokes);
+  expect(r.n).toBe(2);
+  expect(r.labelBottom).toBeLessThanOrEqual(r.top + 1);
+});
+
+test('the caption stays clear of the body box wherever the body moves (Ω = 6, and a road far off the scale)', async ({ page, log }) => {
+  void log;
+  for (const q of ['road=sine&Omega=6&t=0', 'road=sine&Omega=6&Z=0.2&cSusp=0&t=0']) {
+    await openDemo(page, 'quarter-car', q);
+    const worst = await page.evaluate(() => {
+      const h = window.vibrationLab!;
+      const end = h.state().params.tEnd as number;
+      let gap = Infinity;
+      for (let i = 0; i <= 200; i++) {
+        h.setTime((end * i) / 200);
+        const box = [...document.querySelectorAll('.scene .part-block')].find((g) => g.textContent === 'body')!;
+        const body = box.querySelector('rect')!.getBoundingClientRect();
+        for (const c of document.querySelectorAll('.scene .qc-caption, .scene .qc-liftoff')) {
+          if (!(c.textContent ?? '').trim()) continue;
+          const r = c.getBoundingClientRect();
+          if (r.right > body.left && r.left < body.right) gap = Math.min(gap, body.top - r.bottom);
+        }
+      }
+      return gap;
+    });
+    expect(worst, q).toBeGreaterThan(0);
+  }
+});

@@ -1,63 +1,22 @@
 /**
  * `absorber`: the scene (wall, main mass, absorber, force arrow), x1 and x2 over time, and the steady amplitudes
- * of both masses against Ω/ωp with the current Ω marked; with c2 > 0 also the undamped and locked curves of
- * Den Hartog's picture and the fixed points P and Q. The tuning panel sets the absorber for any μ.
+ * of both masses against Ω/ωp (response-curves.ts) with the current Ω marked; with c2 > 0 also the undamped and
+ * locked curves of Den Hartog's picture and the fixed points P and Q. The tuning panel sets the absorber for any μ.
  */
 import './style.css';
 import type { Derived } from '../../core/demo-model.ts';
-import type { Curve, Marker } from '../../plots/plot-types.ts';
-import type { SeriesStyle } from '../../plots/series-style.ts';
+import type { Marker } from '../../plots/plot-types.ts';
 import { defineView } from '../../shell/demo-view.ts';
-import { formatValue } from '../../core/format.ts';
-import { absorberFrf, absorberSteady, denHartogCurves, fixedPoints } from '../../models/absorber.ts';
+import { absorberSteady, fixedPoints } from '../../models/absorber.ts';
 import { absorberEnvelope } from '../../models/absorber-envelope.ts';
 import { absorberScene } from './scene.ts';
 import { absorber } from './definition.ts';
 import { tuningPanel } from './tuning-panel.ts';
+import { R_MAX, absorberCurves, amplitudeLabel, mainMassCurves, omegaMarker, yDomain } from './response-curves.ts';
 import { tuningOf, type AbsorberDemoParams, type AbsorberDerived } from './view-params.ts';
 
 type P = AbsorberDemoParams;
 type D = Derived<AbsorberDerived>;
-
-export const R_MAX = 2;
-/** The comparison curves: the same dash family as the series, in the faint colour. */
-const UNDAMPED: SeriesStyle = { color: 'var(--faint)', dash: '7 4', width: 1.6 };
-const LOCKED: SeriesStyle = { color: 'var(--faint)', dash: '2 3', width: 1.6 };
-
-/** Magnitudes to plot; a pole (null: no steady state) becomes a gap the curve skips, beside its ω guide. */
-const abs = (v: readonly (number | null)[]): number[] => v.map((x) => (x === null ? NaN : Math.abs(x)));
-
-function finiteMax(v: readonly (number | null)[]): number {
-  let m = 0;
-  for (const x of v) if (x !== null && Number.isFinite(x) && Math.abs(x) > m) m = Math.abs(x);
-  return m;
-}
-
-/** Top of the amplitude axis: the damped curve with room above it; undamped curves run off to infinity. */
-function yTop(q: P, which: 'X1' | 'X2'): number {
-  if (q.c2 > 0) {
-    let m = finiteMax(absorberFrf(q)[which]);
-    if (which === 'X1') {
-      const { P, Q } = fixedPoints(q.mu, tuningOf(q).f);
-      m = Math.max(m, P.height, Q.height);
-    }
-    return Math.min(Math.max(1.25 * m, 2), which === 'X1' ? 12 : 40);
-  }
-  if (which === 'X1') return 8;
-  // Tuned, the absorber's steady amplitude at Ω = ωa is k1/k2 static deflections.
-  return q.k2 > 0 ? Math.min(40, Math.max(8, (1.5 * q.k1) / q.k2)) : 8;
-}
-
-/** The marker at the current Ω on a curve, held at the top of the axis (with its value) when off scale. */
-function omegaMarker(q: P, which: 'X1' | 'X2'): Marker[] {
-  const r = q.Omega / tuningOf(q).wp;
-  if (!(r >= 0 && r <= R_MAX)) return [];
-  const s = absorberSteady(q, r)[which];
-  const v = s === null ? Infinity : Math.abs(s);
-  const top = yTop(q, which);
-  if (!(v <= top)) return [{ x: r, y: top, label: `↑ ${Number.isFinite(v) ? formatValue(v, 3) : '∞'}` }];
-  return [{ x: r, y: v }];
-}
 
 function guides(p: P, d: D): { x: number; label: string }[] {
   const { wp, w: [w1, w2] } = d.values;
@@ -97,20 +56,11 @@ export const absorberView = defineView({
       series: [{ channel: 'x1', label: 'main' }, { channel: 'x2', label: 'absorber' }],
     },
     {
-      kind: 'curve', id: 'frf1', title: 'Main mass', x: R_AXIS, y: { label: '|X₁| / (F₀/k₁)', unit: '' },
+      kind: 'curve', id: 'frf1', title: 'Main mass', x: R_AXIS, y: { label: 'X₁ / (F₀/k₁)', unit: '' },
       xDomain: () => [0, R_MAX],
-      yDomain: (p) => [0, yTop(p, 'X1')],
-      curves: (q, d): Curve[] => {
-        const { frf } = d.values;
-        const own: Curve = { x: frf.r, y: abs(frf.X1), label: 'X₁', style: 0 };
-        if (q.c2 === 0) {
-          // The main system alone, for comparison: 1/|1 − r²|.
-          return [own, { x: frf.r, y: frf.r.map((r) => 1 / Math.abs(1 - r * r)), label: 'no absorber', style: LOCKED }];
-        }
-        const { f } = tuningOf(q);
-        const dh = denHartogCurves(q.mu, f, 0, frf.r);
-        return [own, { x: dh.r, y: abs(dh.undamped), label: 'c₂ = 0', style: UNDAMPED }, { x: dh.r, y: dh.locked, label: 'c₂ → ∞', style: LOCKED }];
-      },
+      yLabel: amplitudeLabel('₁'),
+      yDomain: (p) => yDomain(p, 'X1'),
+      curves: mainMassCurves,
       markers: (q): Marker[] => {
         const m = omegaMarker(q, 'X1');
         if (q.c2 > 0) {
@@ -122,15 +72,11 @@ export const absorberView = defineView({
       guides,
     },
     {
-      kind: 'curve', id: 'frf2', title: 'Absorber', x: R_AXIS, y: { label: '|X₂| / (F₀/k₁)', unit: '' },
+      kind: 'curve', id: 'frf2', title: 'Absorber', x: R_AXIS, y: { label: 'X₂ / (F₀/k₁)', unit: '' },
       xDomain: () => [0, R_MAX],
-      yDomain: (p) => [0, yTop(p, 'X2')],
-      curves: (q, d): Curve[] => {
-        const { frf } = d.values;
-        const own: Curve = { x: frf.r, y: abs(frf.X2), label: 'X₂', style: 1 };
-        if (q.c2 === 0) return [own];
-        return [own, { x: frf.r, y: abs(absorberFrf({ ...q, c2: 0 }, frf.r).X2), label: 'c₂ = 0', style: UNDAMPED }];
-      },
+      yLabel: amplitudeLabel('₂'),
+      yDomain: (p) => yDomain(p, 'X2'),
+      curves: absorberCurves,
       markers: (p) => omegaMarker(p, 'X2'),
       guides,
     },

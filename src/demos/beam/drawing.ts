@@ -26,7 +26,8 @@ export function formatHz(f: number): string {
 export function beamDrawing(p: BeamParams, f: Frame, d: Derived<BeamDerived>): BeamDrawing {
   const bc = p.bc;
   const omega = d.values.omega;
-  const clock = `t = ${formatDuration(f.t)} · animation ${slowdownText(beamSlowdown(p, d))} at 1×`;
+  // The page has one clock, the transport's readout; the caption says only how the animation is slowed.
+  const clock = `animation ${slowdownText(beamSlowdown(p, d))} at 1×`;
   const length = `L = ${formatValue(p.L, 4)} m`;
   if (p.view === 'superposition') {
     const amps = superposedAmplitudes(p);

@@ -202,7 +202,8 @@ export function chainScene(): SceneSpec<P, ChainDerivedValues> {
         }
         const barM = niceLength(100 / s);
         bar.set(W - 180, 22, barM * s, lengthText(barM));
-        barLabel.set('displacement scale', W - 188, 26, 'end');
+        // "scale" only: the caption on the left needs the row's width on a phone.
+        barLabel.set('scale', W - 188, 26, 'end');
       };
     },
   };

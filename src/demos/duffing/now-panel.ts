@@ -63,6 +63,8 @@ export const nowPanel: PanelSpec<P, DuffingDemoDerived> = {
       }
       const a = amplitudeAt(envelopeFor(p), fr.t);
       motion.textContent = a === null ? '— (before the first forcing period ends)' : `${formatValue(a)} m`;
+      // The words may wrap; a value stays on one line with its unit.
+      motion.classList.toggle('readout-words', a === null);
       wMotion.textContent = a === null ? '—' : rad(backboneFrequency(p, a));
     };
     return {

@@ -9,6 +9,7 @@ import { formatValue } from '../../core/format.ts';
 import { arrow, block, dashpot, label, scaleBar, wall } from '../../scene/parts.ts';
 import { springPath } from '../../scene/spring.ts';
 import { lengthText, niceLength } from '../../scene/nice-length.ts';
+import { textUnits } from '../../scene/readable-text.ts';
 import { setAttrs, svgEl } from '../../dom/svg.ts';
 import { softeningBarrier } from '../../models/duffing.ts';
 import { balanceAmplitudes } from '../../models/duffing-balance.ts';
@@ -92,10 +93,16 @@ export function duffingScene(label0: string): SceneSpec<P, DuffingDemoDerived> {
         spring.classList.toggle('duffing-spring-negative', ratio < 0);
         dash.show(withDash);
         dash.set(WALL_EDGE, cy + 20, bx - BLOCK_W / 2, cy + 20, REST_X - BLOCK_W / 2 - WALL_EDGE);
-        kLabel.set(`k + 3k₃x² = ${formatValue(kt, 3).replace('-', '−')} N/m`, (WALL_EDGE + bx - BLOCK_W / 2) / 2, ys - 18);
+        // Centred over the spring, left of the block and of the rest mark; dropped when it does not fit there
+        // (a short spring, or a phone's larger text: textUnits).
+        const kText = `k + 3k₃x² = ${formatValue(kt, 3).replace('-', '−')} N/m`;
+        const kRight = Math.min(bx - BLOCK_W / 2, REST_X - 34) - 6;
+        const fits = kText.length * 0.6 * textUnits(stage.svg, 12) <= kRight - WALL_EDGE - 6;
+        kLabel.set(fits ? kText : '', (WALL_EDGE + kRight) / 2, ys - 16);
         // Under the ground, clear of the scale bar at every text size.
         kind.set(p.k3 > 0 ? 'hardening spring: stiffer as it stretches' : p.k3 < 0 ? 'softening spring: softer as it stretches' : 'linear spring (k₃ = 0)', WALL_EDGE - 26, H - 3, 'start');
-        restMark.set('▾ rest', REST_X, GROUND_Y - BLOCK_H - 6);
+        // A row above the stiffness label's, apart at a phone's larger text too.
+        restMark.set('▾ rest', REST_X, GROUND_Y - BLOCK_H - 9);
         // The force, drawn above the block: its length follows F0 cos θ(t).
         const fmax = p.F0 || 1;
         const ay = GROUND_Y - BLOCK_H - 26;

@@ -108,10 +108,11 @@ export function frictionScene(label_: string): SceneSpec<FrictionDemoParams, Fri
         bandEdges.setAttribute('d', `M${REST_X - half} ${FLOOR_Y - 4} v${FLOOR_H + 10} M${REST_X + half} ${FLOOR_Y - 4} v${FLOOR_H + 10}`);
         restTick.setAttribute('d', `M${REST_X} ${FLOOR_Y + FLOOR_H} v6`);
         const hasBand = half > 0;
-        bandLo.set(hasBand ? 'stick band −x' : '', hasBand ? 'f' : '', REST_X - half - 4, FLOOR_Y + FLOOR_H + 16, 'end');
-        bandHi.set(hasBand ? '+x' : '', hasBand ? 'f' : '', REST_X + half + 4, FLOOR_Y + FLOOR_H + 16, 'start');
+        bandLo.set(hasBand ? 'stick band −x' : '', hasBand ? 'f' : '', REST_X - half - 4, FLOOR_Y + FLOOR_H + 15, 'end');
+        bandHi.set(hasBand ? '+x' : '', hasBand ? 'f' : '', REST_X + half + 4, FLOOR_Y + FLOOR_H + 15, 'start');
         bandEdges.style.display = hasBand ? '' : 'none';
-        restMark.set(hasBand ? '▴ rest' : '▴ rest (μ = 0: no stick band)', REST_X, FLOOR_Y + FLOOR_H + 38);
+        // A row below the band's labels, far enough apart for the phone's larger scene text (11 CSS px).
+        restMark.set(hasBand ? '▴ rest' : '▴ rest (μ = 0: no stick band)', REST_X, FLOOR_Y + FLOOR_H + 41);
 
         // Friction acts on the block at the floor: from the edge it points to, as long as its share of μmg.
         const stuck = d.values.tStop !== null && f.t >= d.values.tStop;
@@ -137,7 +138,8 @@ export function frictionScene(label_: string): SceneSpec<FrictionDemoParams, Fri
         status.set(what, WALL_X + 10, 24, 'start');
 
         const barM = niceLength(100 / k);
-        bar.set(W - 150, 28, barM * k, lengthText(barM));
+        // On the row below the status line, which is long enough to reach it on a phone.
+        bar.set(W - 150, 52, barM * k, lengthText(barM));
       };
     },
   };

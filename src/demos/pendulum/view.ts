@@ -6,9 +6,9 @@ import './style.css';
 import { defineView } from '../../shell/demo-view.ts';
 import { formatValue } from '../../core/format.ts';
 import { pendulumScene } from './scene.ts';
-import { pendulumRegime, separatrixOmega, smallAnglePeriod } from '../../models/pendulum.ts';
+import { separatrixOmega } from '../../models/pendulum.ts';
 import { pendulum } from './definition.ts';
-import { periodCurves, separatrixCurves } from './curves.ts';
+import { periodCurves, periodYDomain, separatrixCurves, PERIOD_CURVE_MAX } from './curves.ts';
 
 const PERIOD = periodCurves();
 
@@ -25,8 +25,12 @@ export const pendulumView = defineView({
     {
       kind: 'curve', id: 'period', title: 'Period T/T₀',
       x: { label: 'Amplitude θmax', unit: 'rad' },
-      y: { label: 'T/T₀', unit: '' },
-      curves: () => PERIOD,
+      // Log axis: T/T0 → ∞ like −ln(π − θ0) at the top, so the curve reaches a release at θ0 = 3.14159 (9.5).
+      y: { label: 'T/T₀', unit: '', scale: 'log' },
+      curves: (_p, d) => {
+        const th = d.values.thetaMax;
+        return d.values.motion === 'libration' && th !== null && th > PERIOD_CURVE_MAX ? periodCurves(th) : PERIOD;
+      },
       // Any libration has the period of a release from rest at its amplitude: mark (θmax, T/T0).
       markers: (_p, d) => {
         const th = d.values.thetaMax, T = d.values.T, T0 = d.values.T0;
@@ -34,13 +38,7 @@ export const pendulumView = defineView({
         return [{ x: th, y: T / T0, label: `T/T₀ = ${formatValue(T / T0, 3)}` }];
       },
       xDomain: () => [0, Math.PI],
-      // The curve stops at T/T0 ≈ 4; a release closer to the top widens the axis to keep its marker in view.
-      yDomain: (p) => {
-        const { L, g } = p;
-        const r = pendulumRegime(p);
-        const ratio = r.motion === 'libration' && r.period !== null ? r.period / smallAnglePeriod(L, g) : 0;
-        return [0.9, Math.max(4.2, ratio * 1.08)];
-      },
+      yDomain: periodYDomain,
     },
     {
       kind: 'phase', id: 'phase', title: 'Phase portrait (dashed: separatrix)',

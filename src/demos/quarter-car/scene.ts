@@ -27,11 +27,13 @@ export interface QuarterCarSceneOptions<P extends Params, D extends DerivedValue
   caption: (p: P, r: RoadView) => [string, string];
 }
 
-const W = 720, H = 420;
+// The caption's three rows (baselines 24, 54, 84, set wide enough for a phone's larger text) lie above the body's
+// highest place (its rest top, 176, less MAX_OFF): the body never covers them, whatever Ω.
+const W = 720, H = 512;
 const CX = 250; // the contact point and the car's centre line
-const BODY = { y: 114, w: 220, h: 56 };
-const WHEEL = { y: 244, w: 116, h: 40 };
-const ROAD_Y = 328;
+const BODY = { y: 204, w: 220, h: 56 };
+const WHEEL = { y: 334, w: 116, h: 40 };
+const ROAD_Y = 418;
 const SUSP_REST = WHEEL.y - WHEEL.h / 2 - (BODY.y + BODY.h / 2); // 86 px
 const TARGET = 56; // px for the largest expected height
 const MAX_OFF = 80; // no part is drawn further than this from its rest place
@@ -140,7 +142,7 @@ export function quarterCarScene<P extends Params, D extends DerivedValues>(o: Qu
         kLabels.kt.set('k', 't', CX + 18, tireMid, 'start');
         names.body.set('m', 'b', CX + BODY.w / 2 + 10, yB + 5, 'start');
         names.wheel.set('m', 'w', CX + WHEEL.w / 2 + 10, yW + 5, 'start');
-        liftoff.set(lifted ? '⚠ Tire stretched past δₛₜ: a real wheel would leave the road here' : '', 14, 68, 'start');
+        liftoff.set(lifted ? '⚠ Tire past δₛₜ: a real wheel would leave the road' : '', 14, 84, 'start');
 
         // Rest levels (static equilibrium) of body, wheel and road, left of the car.
         const x0 = 18, x1 = CX - BODY.w / 2 - 10;
@@ -151,16 +153,17 @@ export function quarterCarScene<P extends Params, D extends DerivedValues>(o: Qu
 
         // Scale bars: vertical motion (the display gain) and road length.
         const barM = niceLength(36 / s);
-        const bx = W - 24, by = 112;
+        const bx = W - 24, by = 146; // below the road-length bar's text, with room for a phone's larger text
         vBar.setAttribute('d', `M${bx - 4} ${by} h8 M${bx} ${by} v${(barM * s).toFixed(2)} M${bx - 4} ${(by + barM * s).toFixed(2)} h8`);
         vBarText.set(`heights: ${lengthText(barM)}`, bx - 10, by + (barM * s) / 2 + 4, 'end');
         const roadM = niceLength(r.window / 5);
-        hBar.set(W - 24 - roadM * pxPerM, 92, roadM * pxPerM, '');
-        hBarText.set(`road length: ${lengthText(roadM)}`, W - 34 - roadM * pxPerM, 96, 'end');
+        // Below the caption's third row (the lift-off warning), which a phone's larger text makes reach this far.
+        hBar.set(W - 24 - roadM * pxPerM, 112, roadM * pxPerM, '');
+        hBarText.set(`road length: ${lengthText(roadM)}`, W - 34 - roadM * pxPerM, 116, 'end');
 
         const [line1, line2] = o.caption(p, r);
         caption.set(line1, 14, 24, 'start');
-        speed.set(line2, 14, 46, 'start');
+        speed.set(line2, 14, 54, 'start');
       };
     },
   };

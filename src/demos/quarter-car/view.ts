@@ -121,7 +121,8 @@ export const quarterCarView = defineView({
         if (p.road !== 'sine' || !(W >= FRF_RANGE[0] && W <= FRF_RANGE[1])) return [];
         const a = atOmega(p);
         if (!a) return [];
-        return [{ x: W, y: a.Y, label: 'Ω' }, { x: W, y: a.X }];
+        // Each dot in its curve's colour: the body's on the body curve, the wheel's on the wheel's.
+        return [{ x: W, y: a.Y, label: 'Ω', series: 0 }, { x: W, y: a.X, series: 1 }];
       },
       guides: (_p, d) => {
         const [w1, w2] = d.values.w;
