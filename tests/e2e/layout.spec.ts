@@ -1,6 +1,6 @@
 /**
  * The must-show check of issue 17, per demo page: at its defaults, each preset and the two slider corners (every
- * number at its slider's low end, then its high end), at t = 0 and t = tEnd, at 1280×800 and 390×844, in every
+ * number at its slider's low end, then its high end), at t = 0, tEnd/2 and tEnd, at 1280×800 and 390×844, in every
  * theme, no text of the scene and plot SVGs overlaps another (a label may be dropped where it cannot fit), none
  * renders under 11 CSS px (font size × the SVG's scale), every readout keeps its value and unit on one line, and
  * in the projector theme no equation overflows its box. On the phone, moving the last parameter keeps the drawing
@@ -133,16 +133,19 @@ async function sweep(args: { cases: { name: string; params: Record<string, numbe
     if (geometry() !== auto) report(theme, `the ${theme} theme moves or resizes text (only the projector theme may)`);
   }
   // Each setting is solved once and looked at in both themes and at both times, the theme switched once per
-  // setting (the order alternates: auto t0, tEnd; projector tEnd, t0; next setting projector t0, tEnd; …).
+  // setting (the order alternates: auto 0, tEnd/2, tEnd; projector tEnd, tEnd/2, 0; next setting projector 0 …).
   let theme = 'auto';
   for (const c of args.cases) {
     h.setParams(c.params);
+    // The handle clamps a time past the run to its end: that is where the run ends (tReached).
+    h.setTime(Number.MAX_VALUE);
+    const end = h.state().t;
     for (let pass = 0; pass < 2; pass++) {
-      // The handle clamps a time past the run to its end.
-      const times = pass === 0 ? [0, Number.MAX_VALUE] : [Number.MAX_VALUE, 0];
-      for (const t of times) {
+      const times: [number, string][] = [[0, '0'], [end / 2, 'tEnd/2'], [end, 'tEnd']];
+      if (pass === 1) times.reverse();
+      for (const [t, name] of times) {
         h.setTime(t);
-        look(`${c.name}, t = ${t === 0 ? '0' : 'tEnd'}, ${theme}`);
+        look(`${c.name}, t = ${name}, ${theme}`);
       }
       if (pass === 0) {
         theme = theme === 'auto' ? 'projector' : 'auto';
