@@ -19,10 +19,10 @@ import type { Params } from '../../src/core/param.ts';
 const VIEWPORTS = [{ width: 1280, height: 800 }, { width: 390, height: 844 }] as const;
 const THEMES = ['auto', 'light', 'dark', 'projector'] as const;
 /**
- * The slider corners too (VL_LAYOUT_CORNERS=1): a solve is most of a setting's cost (up to 0.3 s at a corner),
- * so CI looks at the defaults and presets only.
+ * The slider corners too (about 7 s more for the 14 pages on two workers); VL_LAYOUT_CORNERS=0 leaves them out
+ * for a quicker look.
  */
-const CORNERS = process.env.VL_LAYOUT_CORNERS === '1';
+const CORNERS = process.env.VL_LAYOUT_CORNERS !== '0';
 /** Smallest text a reader may be given, CSS px. */
 const MIN_TEXT_PX = 11;
 
