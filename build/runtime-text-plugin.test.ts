@@ -19,7 +19,7 @@ describe('the text a page ships', () => {
       const t = d.text!;
       const r = runtimeText(t);
       expect(r.tryThis?.map((x) => x.params), d.id).toEqual(t.tryThis?.map((x) => x.params));
-      expect(r.tryThis?.every((x) => x.text === ''), d.id).not.toBe(false);
+      expect(r.tryThis?.every((x) => x.text === '') ?? true, d.id).toBe(true);
       expect(r.assignment, d.id).toEqual(t.assignment);
       expect(Boolean(r.instructor), d.id).toBe(Boolean(t.instructor));
       expect(r.about + r.summary + r.card + r.equations.join('') + r.differences.join(''), d.id).toBe('');
