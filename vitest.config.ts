@@ -1,4 +1,6 @@
+import { availableParallelism } from 'node:os';
 import { defineConfig } from 'vitest/config';
+import SlowFirstSequencer from './tests/support/slow-first-sequencer.ts';
 
 export default defineConfig({
   test: {
@@ -8,5 +10,9 @@ export default defineConfig({
     testTimeout: 60_000,
     // fast-check's seed fixed per test (random only under VL_FULL=1): tests/support/fixed-seeds.ts.
     setupFiles: ['tests/support/fixed-seeds.ts'],
+    // One worker per core (vitest's default keeps one core free, which on CI's two cores runs the unit phase on
+    // one), the longest files first so neither worker idles at the end.
+    maxWorkers: Math.max(2, availableParallelism()),
+    sequence: { sequencer: SlowFirstSequencer },
   },
 });
