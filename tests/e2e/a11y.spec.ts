@@ -24,7 +24,10 @@ const SAMPLE = '.equations .eq:first-child .katex-html';
 /** axe on the page (or only `scope`); `rules` narrows it to the rules a change can affect (e.g. a theme: contrast). */
 async function axe(page: Page, what: string, scope?: string | string[], rules?: string[]): Promise<void> {
   const builder = (): AxeBuilder => {
-    const b = new AxeBuilder({ page });
+    // axe.run in the page itself (the library's "legacy" mode): its default runs each check in parts and joins
+    // them in a new blank page, a page load per run that costs more than the check. Our pages have no frames,
+    // which is all the default mode adds.
+    const b = new AxeBuilder({ page }).setLegacyMode(true);
     return rules ? b.withRules(rules) : b.withTags(TAGS);
   };
   let all = builder().exclude(GLYPHS);
