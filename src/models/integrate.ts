@@ -3,8 +3,8 @@
  * spec's default tolerances, absolute tolerances scaled to the problem, breakpoints, and a plain-language
  * notice when the deterministic step cap stops a solve early.
  */
-import { dopri5, DEFAULT_ATOL, DEFAULT_RTOL } from '../solvers/dopri5.ts';
-import type { OdeSolution, Rhs } from '../solvers/ode-types.ts';
+import { dopri5Stepper, DEFAULT_ATOL, DEFAULT_RTOL } from '../solvers/dopri5.ts';
+import type { OdeOptions, OdeSolution, Rhs } from '../solvers/ode-types.ts';
 import { segmentOf } from '../solvers/segment-of.ts';
 import type { Trajectory } from '../core/trajectory.ts';
 import { fromOde, type ChannelMap } from './ode-trajectory.ts';
@@ -42,6 +42,34 @@ export function stepCap(dimension: number): number {
   return Math.max(50_000, Math.floor(4e6 / (5 * Math.max(1, dimension))));
 }
 
+/**
+ * A solve judges its own cost after its first PROBE_ATTEMPTS step attempts: the steps it would need for the whole
+ * duration, extrapolated from the time those reached (an explicit method's step is held steady by the fastest
+ * rate of the system, oscillation or decay, so the extrapolation is close). One that would need more than
+ * HOPELESS_FACTOR × the cap can never be finished (a margin for a motion that slows down as it goes, like a hardening Duffing spring losing amplitude), and running it to the cap only to show a cut-short run costs a
+ * few hundred ms on every key press: it stops at HOPELESS_ATTEMPTS instead (a few ms). A solve within reach runs
+ * to its end or to the cap, as before. One deterministic rule, in the page and the CLI alike.
+ */
+export const PROBE_ATTEMPTS = 2_000;
+export const HOPELESS_FACTOR = 10;
+export const HOPELESS_ATTEMPTS = 20_000;
+
+/** dopri5 over [0, span] under the cap and the budget rule above. */
+function solveWithin(rhs: Rhs, y0: ArrayLike<number>, span: number, opts: OdeOptions, cap: number): OdeSolution {
+  const stepper = dopri5Stepper(rhs, 0, y0, span, { ...opts, maxSteps: cap });
+  if (stepper.advance(Math.min(PROBE_ATTEMPTS, cap))) return stepper.solution();
+  const probe = stepper.solution();
+  const used = probe.stats.steps + probe.stats.rejected;
+  const needed = probe.tReached > 0 ? (used * span) / probe.tReached : Infinity;
+  if (needed <= HOPELESS_FACTOR * cap) {
+    stepper.advance(Infinity);
+    return stepper.solution();
+  }
+  if (stepper.advance(Math.min(HOPELESS_ATTEMPTS, cap) - used)) return stepper.solution();
+  const sol = stepper.solution();
+  return { ...sol, truncated: `step cap: a budget of ${sol.stats.steps + sol.stats.rejected} steps for a solve that needs about ${Math.round(needed)}` };
+}
+
 export function integrate(sys: TimeSystem, channels: readonly string[], map: ChannelMap): Trajectory {
   const n = sys.y0.length;
   const atol = new Float64Array(n);
@@ -56,8 +84,9 @@ export function integrate(sys: TimeSystem, channels: readonly string[], map: Cha
   const cap = sys.maxSteps ?? stepCap(n);
   const sol = start >= sys.tEnd
     ? atRest(sys.y0, sys.tEnd)
-    : restingUntil(start, sys.y0, sys.tEnd, dopri5(sys.rhs, 0, sys.y0, sys.tEnd - start, { rtol: DEFAULT_RTOL, atol, breakpoints: bps, maxSteps: cap }));
-  const notice = sol.truncated ? truncationNotice(sol.truncated, sol.tReached, sys, cap) : false;
+    : restingUntil(start, sys.y0, sys.tEnd, solveWithin(sys.rhs, sys.y0, sys.tEnd - start, { rtol: DEFAULT_RTOL, atol, breakpoints: bps }, cap));
+  const used = sol.stats.steps + sol.stats.rejected;
+  const notice = sol.truncated ? truncationNotice(sol.truncated, sol.tReached, sys, cap, used) : false;
   return fromOde(sol, channels, map, (t) => segmentOf(bps, t - start), notice);
 }
 
@@ -92,7 +121,9 @@ function atRest(y0: ArrayLike<number>, tEnd: number): OdeSolution {
  * damping-stiff, no period known) it counts what the integrator needs: the steps it took (the cap) over the time
  * it reached, extrapolated to the whole duration — the step size of a stiff decay is steady, so this is close.
  */
-export function truncationNotice(reason: string, tReached: number, sys: Pick<TimeSystem, 'tEnd' | 'shortestPeriod'>, cap: number): string {
+export function truncationNotice(
+  reason: string, tReached: number, sys: Pick<TimeSystem, 'tEnd' | 'shortestPeriod'>, cap: number, used = cap,
+): string {
   const shown = `showing the first ${round(tReached)} s of ${round(sys.tEnd)} s`;
   if (!reason.startsWith('step cap')) return `The solution stopped (${reason}); ${shown}.`;
   const cycles = sys.shortestPeriod && sys.shortestPeriod > 0 ? sys.tEnd / sys.shortestPeriod : NaN;
@@ -100,7 +131,7 @@ export function truncationNotice(reason: string, tReached: number, sys: Pick<Tim
     return `This combination needs about ${roundCount(cycles)} oscillations in the time shown, more than one solve is allowed to compute; ${shown}. Shorten the duration or lower the frequency.`;
   }
   const allowed = cap.toLocaleString('en-US');
-  const needed = tReached > 0 ? (cap * sys.tEnd) / tReached : Infinity;
+  const needed = tReached > 0 ? (Math.max(used, 1) * sys.tEnd) / tReached : Infinity;
   if (!Number.isFinite(needed)) return `The solve needed more than the ${allowed} steps one solve is allowed; ${shown}.`;
   return `The whole duration needs about ${roundCount(needed)} integrator steps, more than the ${allowed} one solve is allowed; ${shown}. Shorten the duration.`;
 }
