@@ -65,8 +65,9 @@ export async function fuzz(page: Page, seed: number, count: number): Promise<Fuz
       const n = await boxes.count();
       if (n) { const b = boxes.nth(Math.floor(rnd() * n)); await b.fill(pick(JUNK)); await b.press(rnd() < 0.8 ? 'Enter' : 'Escape'); }
     } else if (r < 0.65) {
-      const buttons = page.locator('.controls button:visible, .transport button:visible, .panel button:visible, .try-this button:visible, .compact-tab:visible');
+      const buttons = page.locator(['.controls', '.transport', '.panel', '.try-this'].map((c) => `${c} button:visible:enabled`).concat('.compact-tab:visible').join(', '));
       const n = await buttons.count();
+      // Enabled ones only (a click on a disabled button waits out its timeout: 2 s of nothing per pick).
       if (n) await buttons.nth(Math.floor(rnd() * n)).click({ timeout: 2000 }).catch(() => undefined);
     } else if (r < 0.75) {
       const scrub = page.locator('input.scrubber:visible');
