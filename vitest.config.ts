@@ -10,6 +10,8 @@ export default defineConfig({
     testTimeout: 60_000,
     // fast-check's seed fixed per test (random only under VL_FULL=1): tests/support/fixed-seeds.ts.
     setupFiles: ['tests/support/fixed-seeds.ts'],
+    // The CLI's bundle, built once before any test runs the CLI (a fresh clone has none).
+    globalSetup: ['tests/support/cli-bundle-setup.ts'],
     // One worker per core (vitest's default keeps one core free, which on CI's two cores runs the unit phase on
     // one), the longest files first so neither worker idles at the end.
     maxWorkers: Math.max(2, availableParallelism()),

@@ -1,51 +1,7 @@
-// Runs the CLI (src/cli/main.ts). Node 20 cannot run TypeScript, so the CLI is bundled once with Vite into
-// .cache/cli/ and rebuilt only when a source file is newer than the bundle. Build messages go to stderr, so
-// stdout carries only the CLI's output.
-import { existsSync, mkdirSync, readdirSync, renameSync, rmSync, statSync } from 'node:fs';
-import { dirname, join } from 'node:path';
-import { fileURLToPath, pathToFileURL } from 'node:url';
-
-const root = join(dirname(fileURLToPath(import.meta.url)), '..');
-const outDir = join(root, '.cache', 'cli');
-const bundle = join(outDir, 'main.mjs');
-
-function newest(dir) {
-  let t = 0;
-  for (const e of readdirSync(dir, { withFileTypes: true })) {
-    const p = join(dir, e.name);
-    if (e.isDirectory()) t = Math.max(t, newest(p));
-    else if (/\.(ts|json)$/.test(e.name) && !e.name.endsWith('.test.ts')) t = Math.max(t, statSync(p).mtimeMs);
-  }
-  return t;
-}
-
-async function ensureBundle() {
-  const srcTime = Math.max(newest(join(root, 'src')), statSync(join(root, 'package.json')).mtimeMs);
-  if (existsSync(bundle) && statSync(bundle).mtimeMs >= srcTime) return;
-  const { build } = await import('vite');
-  // Build into a private folder, then rename: concurrent runs never read a half-written bundle.
-  const tmp = join(root, '.cache', `cli-${process.pid}-${Date.now()}`);
-  await build({
-    configFile: false,
-    root,
-    logLevel: 'silent',
-    build: {
-      ssr: join(root, 'src/cli/main.ts'),
-      outDir: tmp,
-      emptyOutDir: true,
-      minify: false,
-      rollupOptions: { output: { entryFileNames: 'main.mjs', format: 'es' } },
-    },
-  });
-  mkdirSync(join(root, '.cache'), { recursive: true });
-  try {
-    if (existsSync(outDir)) rmSync(outDir, { recursive: true, force: true });
-    renameSync(tmp, outDir);
-  } catch {
-    // Another run renamed its own bundle first; ours is the same build.
-    rmSync(tmp, { recursive: true, force: true });
-  }
-}
+// Runs the CLI (src/cli/main.ts) from its bundle, built first if a source file is newer (scripts/cli-bundle.mjs).
+// Build messages go to stderr, so stdout carries only the CLI's output.
+import { pathToFileURL } from 'node:url';
+import { bundle, ensureBundle } from './cli-bundle.mjs';
 
 await ensureBundle();
 await import(pathToFileURL(bundle).href);

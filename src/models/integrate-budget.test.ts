@@ -13,7 +13,7 @@ function oscillator(w: number, tEnd: number, maxSteps?: number) {
   return { rhs, y0: [1, 0], tEnd, scale: [1, w], ...(maxSteps ? { maxSteps } : {}) };
 }
 
-const steps = (tr: ReturnType<typeof integrate>): number => tr.stats.steps + tr.stats.rejected;
+const steps = (tr: ReturnType<typeof integrate>): number => (tr.stats?.steps ?? NaN) + (tr.stats?.rejected ?? NaN);
 
 describe('integrate: the step budget', () => {
   it('a solve needing far more than the cap stops at the budget, with the notice, the same steps as dopri5', () => {
