@@ -6,6 +6,7 @@ import { svgEl, setAttrs } from '../dom/svg.ts';
 import type { PhasePlotSpec } from './plot-types.ts';
 import type { PlotData, PlotView } from './plot-view.ts';
 import { unitView, SI_UNITS } from '../core/display-units.ts';
+import { timeRows } from './table-rows.ts';
 
 export function phasePlot(container: HTMLElement, spec: PhasePlotSpec): PlotView {
   const f = createPlotFrame(container, spec.title, spec.x, spec.y);
@@ -42,6 +43,10 @@ export function phasePlot(container: HTMLElement, spec: PhasePlotSpec): PlotView
       const ok = Number.isFinite(cx) && Number.isFinite(cy);
       dot.style.display = ok ? '' : 'none';
       if (ok) setAttrs(dot, { cx, cy });
+    },
+    tableRows(dt) {
+      const header = ['t [s]', `${spec.x.channel} [${spec.x.unit}]`, `${spec.y.channel} [${spec.y.unit}]`];
+      return last ? timeRows(last.traj, header, [spec.x.channel, spec.y.channel], dt) : { header, count: 0, row: () => [], dt };
     },
     table() {
       const header = [`${spec.x.channel} [${spec.x.unit}]`, `${spec.y.channel} [${spec.y.unit}]`];

@@ -4,6 +4,7 @@ import type { Derived } from '../core/demo-model.ts';
 import type { Frame, Trajectory } from '../core/trajectory.ts';
 import type { Sampled } from './sampled.ts';
 import type { DisplayUnits } from '../core/display-units.ts';
+import type { TableRows } from './table-rows.ts';
 
 export interface PlotData {
   params: Params;
@@ -20,4 +21,6 @@ export interface PlotView {
   cursor(frame: Frame): void;
   /** Rows for the plot's data-table view and CSV/SVG export: a header and numbers. */
   table(): { header: string[]; rows: number[][] };
+  /** A time-domain plot's data-table rows on a round step dt (s), from the solution itself. */
+  tableRows?(dt: number): TableRows;
 }

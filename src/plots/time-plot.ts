@@ -6,6 +6,7 @@ import { svgEl, setAttrs } from '../dom/svg.ts';
 import type { TimePlotSpec } from './plot-types.ts';
 import type { PlotData, PlotView } from './plot-view.ts';
 import { unitView, SI_UNITS } from '../core/display-units.ts';
+import { timeRows } from './table-rows.ts';
 
 /** Vertical distance between two series' direct labels, px. */
 const TAG_GAP = 16;
@@ -75,6 +76,10 @@ export function timePlot(container: HTMLElement, spec: TimePlotSpec): PlotView {
           setAttrs(tags[i], { x: right ? x - 8 : x + 8, y: y + 4, 'text-anchor': right ? 'end' : 'start' });
         }
       }
+    },
+    tableRows(dt) {
+      const header = ['t [s]', ...spec.series.map((s) => `${s.channel}${spec.y.unit ? ` [${spec.y.unit}]` : ''}`)];
+      return last ? timeRows(last.traj, header, spec.series.map((s) => s.channel), dt) : { header, count: 0, row: () => [], dt };
     },
     table() {
       const header = ['t [s]', ...spec.series.map((s) => `${s.channel}${spec.y.unit ? ` [${spec.y.unit}]` : ''}`)];

@@ -178,3 +178,41 @@ test('"Set it up" sets the prompt, rewinds to t = 0 and pauses, with the drawing
   expect(s.params).toMatchObject(freeText.tryThis![0].params);
   await expect(page.locator('#scene')).toBeInViewport();
 });
+
+test('the data table: every 0.01 s from the solution, all 501 rows by scrolling, a typed step, a refused one', async ({ page, log }) => {
+  void log;
+  await openDemo(page, 'free');
+  const table = page.locator('[data-plot="x"] .data-table');
+  await table.locator('summary').click();
+  await expect(table.locator('caption')).toContainText('501 rows, every 0.01 s');
+  const SUP = '⁻⁰¹²³⁴⁵⁶⁷⁸⁹';
+  const num = (s: string): number => {
+    const m = /^(.*)×10([⁻⁰¹²³⁴⁵⁶⁷⁸⁹]+)$/.exec(s);
+    if (!m) return Number(s);
+    const e = [...m[2]].map((c) => (c === '⁻' ? '-' : String(SUP.indexOf(c) - 1))).join('');
+    return Number(m[1]) * 10 ** Number(e);
+  };
+  const rowsShown = async (): Promise<number[][]> => (await table.locator('tbody tr:not(.table-spacer)').evaluateAll((trs) => trs.map((tr) => [...tr.querySelectorAll('td')].map((td) => td.textContent ?? '')))).map((r) => r.map(num));
+  // The closed form of free vibration at the defaults (m 5, k 200, ζ 0.05, x0 0.05, v0 0), to the table's 6 digits.
+  const wn = Math.sqrt(200 / 5), z = 0.05, wd = wn * Math.sqrt(1 - z * z);
+  const exact = (t: number): number => Math.exp(-z * wn * t) * 0.05 * (Math.cos(wd * t) + (z * wn / wd) * Math.sin(wd * t));
+  const first = await rowsShown();
+  expect(first[0]).toEqual([0, 0.05]);
+  expect(first[7][0]).toBe(0.07);
+  for (const [t, x] of first) expect(Math.abs(x - exact(t))).toBeLessThanOrEqual(Math.abs(exact(t)) * 1e-5 + 1e-12);
+  // Only the rows in view are in the DOM; scrolling to the end shows the last one, t = 5 s.
+  expect(first.length).toBeLessThan(60);
+  await table.locator('.table-scroll').evaluate((el) => { el.scrollTop = el.scrollHeight; });
+  await expect.poll(async () => (await rowsShown()).at(-1)?.[0]).toBe(5);
+  expect(await table.locator('table').getAttribute('aria-rowcount')).toBe('502');
+  // A typed step, then one that is not a number (refused, said so, the table kept).
+  const step = table.locator('input.table-step');
+  await step.fill('0.5');
+  await step.press('Enter');
+  await expect(table.locator('caption')).toContainText('11 rows, every 0.5 s');
+  await step.fill('abc');
+  await step.press('Enter');
+  await expect(step).toHaveAttribute('aria-invalid', 'true');
+  await expect(table.locator('.table-note')).toContainText('"abc" is not a step');
+  await expect(table.locator('caption')).toContainText('11 rows, every 0.5 s');
+});
