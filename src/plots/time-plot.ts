@@ -7,6 +7,7 @@ import type { TimePlotSpec } from './plot-types.ts';
 import type { PlotData, PlotView } from './plot-view.ts';
 import { unitView, SI_UNITS } from '../core/display-units.ts';
 import { timeRows } from './table-rows.ts';
+import { peakMarks } from './peak-marks.ts';
 
 /** Vertical distance between two series' direct labels, px. */
 const TAG_GAP = 16;
@@ -28,6 +29,7 @@ export function timePlot(container: HTMLElement, spec: TimePlotSpec): PlotView {
     t.textContent = s.label;
     return t;
   }) : [];
+  const peaks = spec.series.length ? peakMarks(f, spec.series[0].channel) : null;
   let last: PlotData | null = null;
   let fy = 1;
   return {
@@ -50,6 +52,7 @@ export function timePlot(container: HTMLElement, spec: TimePlotSpec): PlotView {
         const lt = svgEl('text', { class: 'ref-label', x: f.x.range()[1] - 4, y: f.y(r.y * fy) - 4, 'text-anchor': 'end' }, refs);
         lt.textContent = r.label;
       }
+      peaks?.update(data, fy);
     },
     cursor(frame) {
       const x = f.x(frame.t);

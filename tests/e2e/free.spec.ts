@@ -216,3 +216,24 @@ test('the data table: every 0.01 s from the solution, all 501 rows by scrolling,
   await expect(table.locator('.table-note')).toContainText('"abc" is not a step');
   await expect(table.locator('caption')).toContainText('11 rows, every 0.5 s');
 });
+
+test('peaks read off the plot: the log decrement between two chosen peaks gives the ζ that was set', async ({ page, log }) => {
+  void log;
+  await openDemo(page, 'free', 'zeta=0.05&t=0');
+  const plot = page.locator('[data-plot="x"]');
+  await expect(plot.locator('.peak-dot')).toHaveCount(0);
+  await plot.locator('button.plot-tool', { hasText: 'Peaks' }).click();
+  await expect(plot.locator('button.plot-tool')).toHaveAttribute('aria-pressed', 'true');
+  await expect(plot.locator('.peak-dot')).toHaveCount(5);
+  const implied = async (): Promise<number> => Number(/ζ ≈ ([0-9.]+)/.exec(await plot.locator('.peak-readout').innerText())?.[1]);
+  expect(Math.abs((await implied()) / 0.05 - 1)).toBeLessThan(1e-3);
+  await expect(plot.locator('.peak-readout')).toContainText('(ζ set: 0.05)');
+  // Over four cycles (peak 1 to 5) the same ζ; a choice of the same peak twice asks for a later one.
+  await plot.locator('select[aria-label="Decrement to peak"]').selectOption('4');
+  expect(Math.abs((await implied()) / 0.05 - 1)).toBeLessThan(1e-3);
+  await plot.locator('select[aria-label="Decrement from peak"]').selectOption('4');
+  await expect(plot.locator('.peak-readout')).toContainText('choose a later peak');
+  // Overdamped: no peaks, said in words.
+  await page.evaluate(() => window.vibrationLab!.setParams({ zeta: 2 }));
+  await expect(plot.locator('.peak-readout')).toContainText('fewer than two peaks');
+});
