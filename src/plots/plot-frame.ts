@@ -2,9 +2,8 @@
  * The common frame of every plot: an SVG sized to its container, margins, x/y scales, axes with units,
  * a title and a legend with colour-and-dash swatches. Plots draw their marks into `marks`.
  */
-import { axisBottom, axisLeft } from 'd3-axis';
 import { scaleLinear, scaleLog, type Scale } from './scales.ts';
-import { select } from 'd3-selection';
+import { drawAxis } from './axis.ts';
 import { svgEl, setAttrs } from '../dom/svg.ts';
 import type { SeriesStyle } from './series-style.ts';
 import { thinLogLabels } from './log-labels.ts';
@@ -75,9 +74,9 @@ export function createPlotFrame(container: HTMLElement, title: string, xAxis: Ax
       gx.setAttribute('transform', `translate(0 ${height - M.bottom})`);
       gy.setAttribute('transform', `translate(${M.left} 0)`);
       const ticksX = Math.max(2, Math.floor((width - M.left - M.right) / 80));
-      select(gx).call(axisBottom(frame.x).ticks(ticksX, xAxis.scale === 'log' ? '~g' : undefined));
-      select(gy).call(axisLeft(frame.y).ticks(5, yAxis.scale === 'log' ? '~g' : undefined));
-      if (yAxis.scale === 'log') thinLogLabels(gy, frame.y);
+      drawAxis(gx, frame.x, 'bottom', ticksX, xAxis.scale === 'log' ? '~g' : undefined);
+      const yTicks = drawAxis(gy, frame.y, 'left', 5, yAxis.scale === 'log' ? '~g' : undefined);
+      if (yAxis.scale === 'log') thinLogLabels(yTicks, frame.y);
       setAttrs(xl, { x: (M.left + width - M.right) / 2, y: height - 6 });
       xl.textContent = axisText({ ...xAxis, unit: units.x ?? xAxis.unit });
       setAttrs(yl, { transform: `translate(14 ${(M.top + height - M.bottom) / 2}) rotate(-90)` });

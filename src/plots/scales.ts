@@ -1,6 +1,6 @@
 /**
  * The plots' linear and log scales: a number in the domain to a pixel, with the ticks, tick labels and `nice`
- * that d3-axis asks of a scale. Ours, not d3-scale's: a numeric scale is all the plots need, and d3-scale brings
+ * that our axis (axis.ts) asks of a scale. Ours, not d3-scale's: a numeric scale is all the plots need, and d3-scale brings
  * d3-interpolate, d3-color, d3-format and d3-array with it for colour and date ranges (about 10 KB of the
  * 40 KB a page may ship). The tick rule is the usual 1–2–5 one: the step is 1, 2 or 5 × 10ⁿ, chosen so that
  * about `count` ticks fall in the domain, and tick values are computed as integers over a power of ten so that
