@@ -1,20 +1,21 @@
 /**
  * Writes LICENSE.txt and THIRD_PARTY_NOTICES.txt into the build (and so into the offline zip): our licence, and
- * the licence text of every package whose code or fonts ship in the pages (KaTeX and its fonts, the d3 modules).
+ * the licence text of every package whose code, styles or fonts ship in the pages (KaTeX: its stylesheet, fonts and
+ * build-time output; the axes, scales and paths are ours, so no d3 module ships).
  */
 import type { Plugin } from 'vite';
 import { existsSync, readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 
 const root = resolve(import.meta.dirname, '..');
-const SHIPPED = ['katex', 'd3-axis', 'd3-selection'];
+const SHIPPED = ['katex'];
 
 function notices(): string {
   const parts = [
     'Third-party software in Vibration Lab',
     '=====================================',
     '',
-    'The pages include code from the packages below (bundled into each page\'s script) and the KaTeX fonts.',
+    'The pages include the output, stylesheet and fonts of the package below (KaTeX renders the equations at build time).',
     'The KaTeX fonts are licensed under the SIL Open Font License 1.1 (see the KaTeX project, katex-fonts).',
     '',
   ];
