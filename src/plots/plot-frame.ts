@@ -50,7 +50,7 @@ export function createPlotFrame(container: HTMLElement, title: string, xAxis: Ax
   const overlay = svgEl('g', { class: 'overlay' }, svg);
   const legendG = svgEl('g', { class: 'legend' }, svg);
   let observedWidth = 0;
-  let lastKey = '';
+  let keys = { size: '', x: '', y: '', text: '' };
   new ResizeObserver((entries) => { for (const e of entries) observedWidth = e.contentRect.width; }).observe(root);
   const frame: PlotFrame = {
     root, svg, marks, overlay,
@@ -63,39 +63,54 @@ export function createPlotFrame(container: HTMLElement, title: string, xAxis: Ax
       if (!observedWidth) observedWidth = root.clientWidth;
       const width = Math.max(240, Math.floor(observedWidth || 480));
       frame.width = width;
-      const key = `${width}|${xDomain.join()}|${yDomain.join()}|${legend.map((l) => l.label).join()}|${units.x ?? ''}|${units.y ?? ''}|${units.yLabel ?? ''}`;
       frame.x.domain(tickable(xDomain, xAxis.scale === 'log')).range([M.left, width - M.right]);
       frame.y.domain(tickable(yDomain, yAxis.scale === 'log')).range([height - M.bottom, M.top]);
       if (yAxis.scale !== 'log') frame.y.nice(5);
-      if (key === lastKey) return; // same axes as last time: only the marks change
-      lastKey = key;
-      setAttrs(svg, { viewBox: `0 0 ${width} ${height}`, width, height });
-      setAttrs(clipRect, { x: M.left, y: M.top - 2, width: width - M.left - M.right, height: height - M.top - M.bottom + 4 });
-      gx.setAttribute('transform', `translate(0 ${height - M.bottom})`);
-      gy.setAttribute('transform', `translate(${M.left} 0)`);
-      const ticksX = Math.max(2, Math.floor((width - M.left - M.right) / 80));
-      drawAxis(gx, frame.x, 'bottom', ticksX, xAxis.scale === 'log' ? '~g' : undefined);
-      const yTicks = drawAxis(gy, frame.y, 'left', 5, yAxis.scale === 'log' ? '~g' : undefined);
-      if (yAxis.scale === 'log') thinLogLabels(yTicks, frame.y);
-      setAttrs(xl, { x: (M.left + width - M.right) / 2, y: height - 6 });
-      xl.textContent = axisText({ ...xAxis, unit: units.x ?? xAxis.unit });
-      setAttrs(yl, { transform: `translate(14 ${(M.top + height - M.bottom) / 2}) rotate(-90)` });
-      yl.textContent = axisText({ ...yAxis, label: units.yLabel ?? yAxis.label, unit: units.y ?? yAxis.unit });
-      legendG.replaceChildren();
-      let lx = width - M.right;
-      for (let i = legend.length - 1; i >= 0; i--) {
-        const it = legend[i];
-        const t = svgEl('text', { class: 'legend-label', y: 16, 'text-anchor': 'end' }, legendG);
-        t.textContent = it.label;
-        const tw = it.label.length * 6.6 + 4;
-        t.setAttribute('x', String(lx));
-        lx -= tw;
-        svgEl('line', { x1: lx - 22, x2: lx - 2, y1: 12, y2: 12, stroke: it.style.color, 'stroke-dasharray': it.style.dash, 'stroke-width': 2.5 }, legendG);
-        lx -= 32;
+      // Each part is redrawn only when what it shows changed: an axis when its scale's final domain (or the width)
+      // did — a y extent that moves inside the same nice domain keeps its axis —, labels and legend when theirs did.
+      const size = `${width}`, kx = `${width}|${frame.x.domain().join()}`, ky = frame.y.domain().join();
+      const kText = `${width}|${legend.map((l) => l.label).join()}|${units.x ?? ''}|${units.y ?? ''}|${units.yLabel ?? ''}`;
+      if (size !== keys.size) {
+        setAttrs(svg, { viewBox: `0 0 ${width} ${height}`, width, height });
+        setAttrs(clipRect, { x: M.left, y: M.top - 2, width: width - M.left - M.right, height: height - M.top - M.bottom + 4 });
+        gx.setAttribute('transform', `translate(0 ${height - M.bottom})`);
+        gy.setAttribute('transform', `translate(${M.left} 0)`);
       }
+      if (kx !== keys.x) {
+        const ticksX = Math.max(2, Math.floor((width - M.left - M.right) / 80));
+        drawAxis(gx, frame.x, 'bottom', ticksX, xAxis.scale === 'log' ? '~g' : undefined);
+      }
+      if (ky !== keys.y) {
+        const yTicks = drawAxis(gy, frame.y, 'left', 5, yAxis.scale === 'log' ? '~g' : undefined);
+        if (yAxis.scale === 'log') thinLogLabels(yTicks, frame.y);
+      }
+      if (kText !== keys.text) {
+        setAttrs(xl, { x: (M.left + width - M.right) / 2, y: height - 6 });
+        xl.textContent = axisText({ ...xAxis, unit: units.x ?? xAxis.unit });
+        setAttrs(yl, { transform: `translate(14 ${(M.top + height - M.bottom) / 2}) rotate(-90)` });
+        yl.textContent = axisText({ ...yAxis, label: units.yLabel ?? yAxis.label, unit: units.y ?? yAxis.unit });
+        drawLegend(legendG, legend, width - M.right);
+      }
+      keys = { size, x: kx, y: ky, text: kText };
     },
   };
   return frame;
+}
+
+/** The legend, right-aligned at `right`: each label with a swatch of its colour and dash before it. */
+function drawLegend(g: SVGGElement, legend: readonly { label: string; style: SeriesStyle }[], right: number): void {
+  g.replaceChildren();
+  let lx = right;
+  for (let i = legend.length - 1; i >= 0; i--) {
+    const it = legend[i];
+    const t = svgEl('text', { class: 'legend-label', y: 16, 'text-anchor': 'end' }, g);
+    t.textContent = it.label;
+    const tw = it.label.length * 6.6 + 4;
+    t.setAttribute('x', String(lx));
+    lx -= tw;
+    svgEl('line', { x1: lx - 22, x2: lx - 2, y1: 12, y2: 12, stroke: it.style.color, 'stroke-dasharray': it.style.dash, 'stroke-width': 2.5 }, g);
+    lx -= 32;
+  }
 }
 
 function axisText(a: AxisSpec): string {
