@@ -26,12 +26,20 @@ export class DenseStore {
     return this.coef.subarray(off, off + 5 * this.n);
   }
 
-  /** Index of the step containing t (the last step whose start is ≤ t). */
-  find(t: number): number {
-    let lo = 0, hi = this.count - 1;
+  /**
+   * Index of the step containing t (the last step whose start is ≤ t; 0 before the first). `hint`, the index a
+   * previous lookup returned, is tried first with the one after it: a scan in t finds its step without the binary
+   * search, and the answer is the same either way.
+   */
+  find(t: number, hint = -1): number {
+    const last = this.count - 1, ts = this.ts;
+    for (let i = hint; i >= 0 && i <= hint + 1 && i <= last; i++) {
+      if (ts[i] <= t && (i === last || ts[i + 1] > t)) return i;
+    }
+    let lo = 0, hi = last;
     while (lo < hi) {
       const mid = (lo + hi + 1) >> 1;
-      if (this.ts[mid] <= t) lo = mid; else hi = mid - 1;
+      if (ts[mid] <= t) lo = mid; else hi = mid - 1;
     }
     return lo;
   }

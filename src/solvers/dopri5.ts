@@ -131,6 +131,7 @@ export function dopri5Stepper(f: Rhs, t0: number, y0: ArrayLike<number>, tEnd: n
     solution() {
       const yEnd = Float64Array.from(c.y);
       const tReached = st.t, count = c.store.count, store = c.store;
+      let step = 0; // the step of the last lookup: scans in t (sampling, RMS) then skip the binary search
       return {
         dimension: n,
         t0,
@@ -143,7 +144,8 @@ export function dopri5Stepper(f: Rhs, t0: number, y0: ArrayLike<number>, tEnd: n
           if (Number.isNaN(tq)) { out.fill(NaN); return out; }
           if (count === 0 || tq >= tReached) { out.set(yEnd); return out; }
           const tc = Math.max(tq, t0);
-          return store.evalStep(Math.min(store.find(tc), count - 1), tc, out);
+          step = Math.min(store.find(tc, step), count - 1);
+          return store.evalStep(step, tc, out);
         },
       };
     },
