@@ -33,6 +33,21 @@ export interface Trajectory {
   readonly stats?: SolveStats;
   /** Every channel at t (t clamped to [t0, tReached]). */
   at(t: number): Frame;
+  /**
+   * The same numbers as at(t), written into `out` in `channels` order without making a Frame: for scans over
+   * many t (plot sampling, RMS). Optional; channelReader() falls back to at().
+   */
+  valuesAt?(t: number, out: number[]): void;
+}
+
+/** A reader of every channel at t into `out` (in `channels` order): the trajectory's valuesAt, else via at(). */
+export function channelReader(traj: Trajectory): (t: number, out: number[]) => void {
+  if (traj.valuesAt) return traj.valuesAt.bind(traj);
+  const ch = traj.channels;
+  return (t, out) => {
+    const f = traj.at(t);
+    for (let i = 0; i < ch.length; i++) out[i] = f[ch[i]];
+  };
 }
 
 /** A trajectory given by a closed-form function of t (e.g. a beam mode oscillating). */
@@ -54,6 +69,10 @@ export function fromFunction(
       const f: Record<string, number> = { t: tc };
       for (let i = 0; i < channels.length; i++) f[channels[i]] = vals[i];
       return f as Frame;
+    },
+    valuesAt(t: number, out: number[]): void {
+      fn(Math.min(Math.max(t, 0), tEnd), vals);
+      for (let i = 0; i < channels.length; i++) out[i] = vals[i];
     },
   };
 }

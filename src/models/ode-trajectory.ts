@@ -36,6 +36,12 @@ export function fromOde(
       for (let i = 0; i < channels.length; i++) f[channels[i]] = vals[i];
       return f as Frame;
     },
+    valuesAt(t: number, out: number[]): void {
+      const tc = Math.min(Math.max(t, sol.t0), sol.tReached);
+      sol.at(tc, y);
+      map(tc, y, vals, segmentOf(tc));
+      for (let i = 0; i < channels.length; i++) out[i] = vals[i];
+    },
   };
 }
 

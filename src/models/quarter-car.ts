@@ -10,7 +10,7 @@
  * beyond its static compression δst = (mBody + mWheel) g / kTire, i.e. when tireDefl > δst.
  */
 import type { Rhs } from '../solvers/ode-types.ts';
-import type { Trajectory } from '../core/trajectory.ts';
+import { channelReader, type Trajectory } from '../core/trajectory.ts';
 import type { Road } from './road-profile.ts';
 import { naturalFrequencies2, steadyState, type LinearSystem } from './frequency-response.ts';
 
@@ -193,14 +193,18 @@ export function rideScan(traj: Trajectory, limit: number, intervals = 20000): Ri
     return { accRms: Math.abs(f.bodyAcc), tireRms: Math.abs(f.tireDefl), liftoff: f.tireDefl > limit ? t0 : null };
   }
   const h = (t1 - t0) / n;
+  // The channels read without a Frame per sample (channelReader): the same numbers as traj.at(t).
+  const read = channelReader(traj), row: number[] = new Array(traj.channels.length).fill(0);
+  const iAcc = traj.channels.indexOf('bodyAcc'), iDefl = traj.channels.indexOf('tireDefl');
   let sa = 0, st = 0, liftoff: number | null = null;
   for (let i = 0; i <= n; i++) {
     const t = t0 + i * h;
-    const f = traj.at(t);
+    read(t, row);
+    const acc = row[iAcc], defl = row[iDefl];
     const w = i === 0 || i === n ? 1 : i % 2 ? 4 : 2;
-    sa += w * f.bodyAcc * f.bodyAcc;
-    st += w * f.tireDefl * f.tireDefl;
-    if (liftoff === null && f.tireDefl > limit) {
+    sa += w * acc * acc;
+    st += w * defl * defl;
+    if (liftoff === null && defl > limit) {
       if (i === 0) { liftoff = t0; continue; }
       let lo = t0 + (i - 1) * h, hi = t;
       for (let k = 0; k < 200; k++) {
