@@ -165,7 +165,8 @@ test('the live description updates after a change settles, never per frame', asy
   const n0 = Number(await live.getAttribute('data-updates'));
   const t0 = await page.evaluate(() => window.vibrationLab!.state().t);
   await afterFrames(page, 90); // playing: 90 frames, none of which may rewrite it
-  expect(await page.evaluate(() => window.vibrationLab!.state().t)).toBeGreaterThan(t0);
+  // The clock moved (on a slow machine those frames can span more than the run and loop back past t0).
+  expect(await page.evaluate(() => window.vibrationLab!.state().t)).not.toBe(t0);
   expect(Number(await live.getAttribute('data-updates'))).toBe(n0);
   await page.locator('input.num[data-key="zeta"]').fill('2');
   await page.locator('input.num[data-key="zeta"]').press('Enter');
