@@ -20,10 +20,14 @@ export interface BaseParams {
   v0: number;
 }
 
-/** Steady |X/Z|; Infinity at undamped resonance (ζ = 0, r = 1). */
+/**
+ * Steady |X/Z| = √(1 + b²)/√(a² + b²) with a = (1 − r)(1 + r), b = 2ζr, each root a hypot: the squares of a tiny
+ * b (ζ = 1e-200 at r = 1) underflow, the hypot keeps TR = 1/b ≈ 5e199. Infinity at undamped resonance (ζ = 0,
+ * r = 1) and where TR itself exceeds the largest double (r = 1, ζ below about 2.8e-309).
+ */
 export function transmissibility(r: number, zeta: number): number {
-  const a = 1 - r * r, b = 2 * zeta * r;
-  return Math.sqrt((1 + b * b) / (a * a + b * b));
+  const a = (1 - r) * (1 + r), b = 2 * zeta * r;
+  return Math.hypot(1, b) / Math.hypot(a, b);
 }
 
 /**

@@ -41,6 +41,9 @@ export const base = defineDemo({
       TR = null;
       ph = null;
       notes.push('Undamped resonance (ζ = 0, r = 1): there is no steady state, the amplitude grows in proportion to time, so TR and the phase are not defined.');
+    } else if (!Number.isFinite(TR)) {
+      TR = null;
+      notes.push('TR = √(1 + (2ζr)²)/√((1 − r²)² + (2ζr)²) is larger than the largest double (about 1.8e308) so close to undamped resonance: it is not given.');
     }
     return { values: { wn, Omega: p.r * wn, TR, phase: ph }, notes };
   },
