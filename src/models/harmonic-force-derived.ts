@@ -9,7 +9,7 @@
  * A value that does not exist is null with a line in `notes`.
  */
 import {
-  forcedNaturalFrequency, forcingFrequency, forceTransmissibility, magnification, phaseLag, steadyAmplitude,
+  forcedNaturalFrequency, forcingFrequency, forceTransmissibility, magnification, phaseLag, steadyAmplitude, transmittedForce,
   type ForcedParams,
 } from './harmonic-force.ts';
 
@@ -49,30 +49,38 @@ export function forcedDerived(p: ForcedParams): ForcedDerived {
   const wn = forcedNaturalFrequency(p);
   const X = steadyAmplitude(p);
   if (X === null) notes.push('At ζ = 0 and r = 1 the response grows without bound (xs = F̂ t sin(ωn t)/(2 m ωn)): X, M, phase, FT and TRf do not exist (nor the r = 1 point of frf).');
-  else if (!Number.isFinite(X)) notes.push('The steady amplitude X = M F̂/k is beyond the largest double (about 1.8e308 m) here: X, FT and the channel xs are absent, while x itself is finite.');
+  else if (!Number.isFinite(X)) notes.push('The steady amplitude X = M F̂/k is beyond the largest double (about 1.8e308 m) here: X and the channel xs are absent, while x itself is finite.');
   const peak = resonancePeak(zeta, excitation);
   if (peak === null) notes.push(zeta === 0 ? 'Undamped: the peak of M is infinite at r = 1, so rPeak and Mpeak do not exist.' : 'For ζ ≥ 1/√2 the magnification has no peak at a finite r ≠ 0: rPeak and Mpeak do not exist.');
   if (zeta === 0) notes.push('Q = 1/(2ζ) does not exist for ζ = 0.');
   const bandwidth = halfPowerBandwidth(zeta);
   if (bandwidth === null) notes.push(zeta === 0 ? 'Undamped: the resonance has no width, so the bandwidth does not exist.' : 'For ζ ≥ sin(π/8) ≈ 0.383 the lower half-power point does not exist (r₋² ≤ 0): no bandwidth.');
-  const TRf = forceTransmissibility(r, zeta);
-  return {
-    values: {
-      wn,
-      Omega: forcingFrequency(p),
-      X,
-      M: magnification(r, zeta, excitation),
-      phase: phaseLag(r, zeta),
-      rPeak: peak?.rPeak ?? null,
-      Mpeak: peak?.Mpeak ?? null,
-      Q: zeta > 0 ? 1 / (2 * zeta) : null,
-      FT: X === null ? null : p.k * X * Math.hypot(1, 2 * zeta * r),
-      TRf,
-      bandwidth: bandwidth === null ? null : wn * bandwidth,
-      frf: forcedFrf(zeta, excitation),
-    },
-    notes,
+  const beyond: string[] = [];
+  // A value larger than the largest double (1/(2ζ) at ζ = 5e-324, M at r = 1 with ζ that small) is absent.
+  const fin = (key: string, x: number | null): number | null => {
+    if (x === null || Number.isFinite(x)) return x;
+    beyond.push(key);
+    return null;
   };
+  const frf = forcedFrf(zeta, excitation);
+  const M = frf.M.map((x) => (x === null || Number.isFinite(x) ? x : null));
+  if (M.some((x, i) => x !== frf.M[i])) beyond.push('the largest points of frf.M');
+  const values: ForcedDerivedValues = {
+    wn,
+    Omega: forcingFrequency(p),
+    X: X === null || Number.isFinite(X) ? X : null,
+    M: fin('M', magnification(r, zeta, excitation)),
+    phase: phaseLag(r, zeta),
+    rPeak: peak?.rPeak ?? null,
+    Mpeak: fin('Mpeak', peak?.Mpeak ?? null),
+    Q: fin('Q', zeta > 0 ? 1 / (2 * zeta) : null),
+    FT: fin('FT', transmittedForce(p)),
+    TRf: fin('TRf', forceTransmissibility(r, zeta)),
+    bandwidth: bandwidth === null ? null : wn * bandwidth,
+    frf: { ...frf, M },
+  };
+  if (beyond.length) notes.push(`So light damping this close to resonance makes ${beyond.join(', ')} larger than the largest double (about 1.8e308): not given.`);
+  return { values, notes };
 }
 
 /** r and M at the largest magnification, or null when ζ = 0 or ζ ≥ 1/√2. */

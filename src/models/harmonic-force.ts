@@ -5,9 +5,10 @@
  * Steady state x_s = X cos(Ωt − φ) with the dimensionless frequency response
  *   D(r) = √((1 − r²)² + (2ζr)²),  M = 1/D (`force`, X = M F0/k),  M = r²/D (`unbalance`, X = M me e/m),
  *   φ = atan2(2ζr, 1 − r²) ∈ [0, π] (the lag of x behind F),
- *   transmitted force FT = k X √(1 + (2ζr)²),  TRf = FT/F̂ = √(1 + (2ζr)²)/D (the same for both excitations).
+ *   transmitted force FT = k X √(1 + (2ζr)²) = F̂ TRf,  TRf = FT/F̂ = √(1 + (2ζr)²)/D (the same for both excitations).
  * At ζ = 0, r = 1 there is no bounded steady state (D = 0): the functions here return null there.
  */
+import { scaledProduct } from './scaled-product.ts';
 
 export type Excitation = 'force' | 'unbalance';
 
@@ -75,7 +76,15 @@ export function forceTransmissibility(r: number, zeta: number): number | null {
 export function steadyAmplitude(p: ForcedParams): number | null {
   const M = magnification(p.r, p.zeta, p.excitation);
   if (M === null) return null;
-  return p.excitation === 'force' ? (M * p.F0) / p.k : (M * p.me * p.e) / p.m;
+  // One scaled product: M F0 alone can overflow (M = 1e305, F0 = 1e9) where X = M F0/k does not (k = 1e9).
+  return p.excitation === 'force' ? scaledProduct([M, p.F0], [p.k]) : scaledProduct([M, p.me, p.e], [p.m]);
+}
+
+/** The force reaching the floor FT = F̂ TRf (N) = k X √(1 + (2ζr)²), from F̂ (F0, or me e r² k/m) so that a huge X does not hide a finite FT. */
+export function transmittedForce(p: ForcedParams): number | null {
+  const TRf = forceTransmissibility(p.r, p.zeta);
+  if (TRf === null) return null;
+  return p.excitation === 'force' ? scaledProduct([p.F0, TRf]) : scaledProduct([p.me, p.e, p.r, p.r, p.k, TRf], [p.m]);
 }
 
 /** The spec's cross-key rule me ≤ m for `unbalance` (m is the whole machine): a message naming both, or null. */
