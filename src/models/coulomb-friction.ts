@@ -12,6 +12,7 @@ import { dopri5, DEFAULT_RTOL } from '../solvers/dopri5.ts';
 import type { OdeSolution, Rhs } from '../solvers/ode-types.ts';
 import type { Frame, Trajectory } from '../core/trajectory.ts';
 import { stepCap, truncationNotice } from './integrate.ts';
+import { scaledProduct } from './scaled-product.ts';
 
 export interface FrictionParams { m: number; k: number; mu: number; zeta: number; x0: number; v0: number; g: number; tEnd: number }
 
@@ -38,7 +39,9 @@ export interface FrictionConstants { wn: number; Tn: number; c: number; fs: numb
 export function frictionConstants(p: FrictionParams): FrictionConstants {
   const wn = Math.sqrt(p.k) / Math.sqrt(p.m); // √k/√m: k/m over- or underflows at valid extremes, ωn does not
   const fs = p.mu * p.m * p.g; // the sliding friction force's magnitude
-  return { wn, Tn: (2 * Math.PI) / wn, c: 2 * p.zeta * (Math.sqrt(p.k) * Math.sqrt(p.m)), fs, xf: fs / p.k };
+  // xf = μ m g/k as one scaled product: μ m g underflows (μ = 1e-300, m = 1e-100) where xf does not (k = 1e-300).
+  const xf = scaledProduct([p.mu, p.m, p.g], [p.k]);
+  return { wn, Tn: (2 * Math.PI) / wn, c: 2 * p.zeta * (Math.sqrt(p.k) * Math.sqrt(p.m)), fs, xf };
 }
 
 /** The direction s of the phase that starts at (x, v): sgn v when moving; from rest −sgn x, or 0 if it sticks. */
@@ -78,14 +81,18 @@ export function solveFriction(p: FrictionParams): FrictionResult {
     if (t >= p.tEnd) break;
     if (phases.length >= MAX_PHASES) { cut = 'step cap'; tReached = t; break; }
     // With μ = 0 nothing switches at ẋ = 0: one phase (no events) covers the window.
-    const xe = p.mu === 0 ? 0 : -s * xf;
+    // The centre xe = −s·xf beyond the doubles (k = 5e-324: xf ≈ 1e318 m): the phase is integrated in x itself,
+    // with the friction force as a load, ẍ = −s μ g − (c ẋ + k x)/m; then |x| stays within |v| (tEnd − t).
+    const shifted = Number.isFinite(xf);
+    const xe = p.mu === 0 || !shifted ? 0 : -s * xf;
     const u0 = x - xe;
-    const amp = Math.max(Math.hypot(u0, v / wn), 1e-100);
-    const rhs: Rhs = (_t, y, d) => { d[0] = y[1]; d[1] = -(c * y[1] + k * y[0]) / m; };
+    const load = shifted ? 0 : -s * p.mu * p.g;
+    const atol = phaseTolerance(u0, v, wn, p.tEnd - t);
+    const rhs: Rhs = (_t, y, d) => { d[0] = y[1]; d[1] = load - (c * y[1] + k * y[0]) / m; };
     const stops = p.mu > 0 && (p.zeta < 1 || overdampedReturns(wn, p.zeta, u0, v));
     const sol = dopri5(rhs, t, [u0, v], p.tEnd, {
       rtol: DEFAULT_RTOL,
-      atol: [1e-12 * amp, 1e-12 * amp * wn],
+      atol,
       maxSteps: Math.max(0, cap - stats.steps - stats.rejected),
       event: stops ? { g: (_t, y) => y[1], direction: s > 0 ? -1 : 1, tol: 1e-12 * Tn } : undefined,
     });
@@ -101,6 +108,19 @@ export function solveFriction(p: FrictionParams): FrictionResult {
   const truncated = cut ? truncationNotice(cut, tReached, { tEnd: p.tEnd, shortestPeriod: p.zeta < 1 ? Tn : undefined }, cap) : false;
   const stop = stuck && !cut ? { tStop: stuck.t, xStop: stuck.x, halfCycles: switches.length } : null;
   return { traj: phaseTrajectory(p, phases, stuck, tReached, truncated, stats), switches, stop };
+}
+
+/**
+ * The absolute tolerances of a phase, 1e-12 of its amplitude √(u0² + (v/ωn)²) and of ωn times that; where those
+ * are not finite (ωn ≈ 0 next to a velocity) the sliding distance |v|·span and |v| stand in.
+ */
+function phaseTolerance(u0: number, v: number, wn: number, span: number): [number, number] {
+  const amp = Math.max(Math.hypot(u0, v / wn), 1e-100);
+  const rate = amp * wn;
+  if (Number.isFinite(amp) && Number.isFinite(rate) && rate > 0) return [1e-12 * amp, 1e-12 * rate];
+  const x = Math.max(Math.abs(u0), Math.abs(v) * span, 1e-100);
+  const r = Math.max(Math.abs(v), 1e-100);
+  return [Number.isFinite(x) ? 1e-12 * x : 1e-12, Number.isFinite(r) ? 1e-12 * r : 1e-12];
 }
 
 function phaseTrajectory(
