@@ -13,6 +13,7 @@
  */
 import { brent } from '../solvers/brent.ts';
 import { softeningBarrier, type DuffingParams } from './duffing.ts';
+import { scaledProduct } from './scaled-product.ts';
 
 export type BalanceParams = Pick<DuffingParams, 'm' | 'k' | 'k3' | 'zeta' | 'F0'>;
 
@@ -23,9 +24,15 @@ export function balanceAmplitudes(p: BalanceParams, Omega: number): number[] {
   const rho = Omega / (Math.sqrt(p.k) / Math.sqrt(p.m));
   const a = (1 - rho) * (1 + rho);
   const d = 2 * p.zeta * rho;
-  const beta = 0.75 * (p.k3 / p.k) * f * f;
-  const sigmas = beta === 0 ? linearRoot(a, d) : cubicRoots(a, d, beta);
-  return sigmas.map((s) => f * Math.sqrt(s)).filter((A) => Number.isFinite(A) && A > 0);
+  // β as one scaled product: k3/k alone can be subnormal (k3 = 5e-324), which would cost β its digits.
+  const beta = scaledProduct([0.75, p.k3, f, f], [p.k]);
+  if (beta === 0) return linearRoot(a, d).map((s) => f * Math.sqrt(s)).filter((A) => Number.isFinite(A) && A > 0);
+  const sigmas = cubicRoots(a, d, beta);
+  if (sigmas) return sigmas.map((s) => f * Math.sqrt(s)).filter((A) => Number.isFinite(A) && A > 0);
+  // σ leaves the doubles (β = 1e-300: the large roots σ ≈ |a|/|β|): τ = |β|σ instead, and A = f√(τ/|β|) =
+  // √τ·√k/√(¾|k3|), in which f cancels.
+  const scale = Math.sqrt(p.k) / (Math.sqrt(0.75) * Math.sqrt(Math.abs(p.k3)));
+  return scaledRoots(a, d, beta).map((t) => Math.sqrt(t) * scale).filter((A) => Number.isFinite(A) && A > 0);
 }
 
 /** k3 = 0: σ = 1/(a² + d²), i.e. A = (F0/k)·M(ρ) exactly as for the linear oscillator; none at an undamped resonance. */
@@ -34,16 +41,36 @@ function linearRoot(a: number, d: number): number[] {
   return D > 0 ? [1 / (D * D)] : [];
 }
 
-function cubicRoots(a: number, d: number, beta: number): number[] {
+/** The roots σ of H, or null when a bracket or a value of H is not a finite double (|β| far from 1). */
+function cubicRoots(a: number, d: number, beta: number): number[] | null {
   const H = (s: number): number => s * ((a + beta * s) ** 2 + d * d) - 1;
   const ends = [0, ...criticalPoints(a, d, beta)];
-  const values = ends.map(H);
   ends.push(upperBracket(H, a, d, beta, ends[ends.length - 1]));
-  values.push(H(ends[ends.length - 1]));
+  return bracketedRoots(H, ends);
+}
+
+/**
+ * The roots τ = |β|σ of G(τ) = τ[(a + sτ)² + d²] − |β| (s = sgn β), H scaled so that no term depends on the size of
+ * β: its critical points are those of H at β = s, and G ≥ τ³/4 − |β| ≥ 0 for τ ≥ max(2|a|, ∛(4|β|)).
+ */
+function scaledRoots(a: number, d: number, beta: number): number[] {
+  const sgn = beta > 0 ? 1 : -1, b = Math.abs(beta);
+  const G = (t: number): number => t * ((a + sgn * t) ** 2 + d * d) - b;
+  const ends = [0, ...criticalPoints(a, d, sgn)];
+  let hi = Math.max(ends[ends.length - 1], 2 * Math.abs(a), Math.cbrt(4) * Math.cbrt(b)) * 1.0001;
+  for (let i = 0; i < 2100 && G(hi) < 0; i++) hi *= 2;
+  ends.push(hi);
+  return bracketedRoots(G, ends) ?? [];
+}
+
+/** The root on each monotonic piece [ends_i, ends_i+1] where F changes sign; null if an end or value is not finite. */
+function bracketedRoots(F: (s: number) => number, ends: readonly number[]): number[] | null {
+  const values = ends.map(F);
+  if (![...ends, ...values].every(Number.isFinite)) return null;
   const roots: number[] = [];
   for (let i = 0; i + 1 < ends.length; i++) {
     // 0 counts as "not below": a root exactly at a critical point (a double root) is found by both of its pieces.
-    if ((values[i] < 0) !== (values[i + 1] < 0)) roots.push(brent(H, ends[i], ends[i + 1], { maxEval: 2000 }));
+    if ((values[i] < 0) !== (values[i + 1] < 0)) roots.push(brent(F, ends[i], ends[i + 1], { maxEval: 2000 }));
   }
   return roots;
 }
@@ -68,7 +95,7 @@ function criticalPoints(a: number, d: number, beta: number): number[] {
  * σ ≥ (4/β²)^(1/3); doubling guards the rounding of that bound.
  */
 function upperBracket(H: (s: number) => number, a: number, d: number, beta: number, from: number): number {
-  const bound = Math.max((2 * Math.abs(a)) / Math.abs(beta), Math.cbrt(4 / (beta * beta)));
+  const bound = Math.max((2 * Math.abs(a)) / Math.abs(beta), Math.cbrt(4) / Math.cbrt(beta) ** 2);
   let hi = Math.max(from, d > 0 ? Math.min(bound, 1 / (d * d)) : bound) * 1.0001;
   for (let i = 0; i < 2100 && H(hi) < 0; i++) hi *= 2;
   return hi;
