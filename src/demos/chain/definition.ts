@@ -13,6 +13,7 @@ import { num, words } from '../../core/param-builders.ts';
 import { defaults } from '../../core/param.ts';
 import type { ChannelDesc } from '../../core/trajectory.ts';
 import { uniformChainDerived } from '../../models/uniform-chain-derived.ts';
+import { scaledProduct } from '../../models/scaled-product.ts';
 import { solveUniformChain, uniformChainChannels } from '../../models/uniform-chain-solve.ts';
 import { chainText } from './text.ts';
 
@@ -84,18 +85,22 @@ export const chain = defineDemo({
     const d = uniformChainDerived(p);
     const { w } = d.values;
     const wN = w[w.length - 1];
+    // Modal damping of the dashpots beside equal springs (C = (c/k)·K): ζ_r = c·w_r/(2k), one scaled product (c·w_r
+    // overflows where ζ_r need not); null where ζ_r itself exceeds the largest double (c = 1e-9 at m = k = 5e-324).
+    const [zeta1, zetaN] = [w[0], wN].map((wr) => scaledProduct([p.c, wr], [2, p.k]));
+    const notes = [...d.notes];
+    if (!Number.isFinite(zetaN)) notes.push(`The dashpots are so strong for these springs and masses that ζ = c·w/(2k) of ${Number.isFinite(zeta1) ? 'mode N' : 'modes 1 and N'} exceeds the largest double (about 1.8e308): not given.`);
     return {
       values: {
         w1: w[0],
         f1: w[0] / (2 * Math.PI),
         wN,
         wCut: 2 * (Math.sqrt(p.k) / Math.sqrt(p.m)),
-        // Modal damping of the dashpots beside equal springs (C = (c/k)·K): ζ_r = c·w_r/(2k).
-        zeta1: (p.c * w[0]) / (2 * p.k),
-        zetaN: (p.c * wN) / (2 * p.k),
+        zeta1: Number.isFinite(zeta1) ? zeta1 : null,
+        zetaN: Number.isFinite(zetaN) ? zetaN : null,
         ...d.values,
       },
-      notes: d.notes,
+      notes,
     };
   },
   solve: (p) => solveUniformChain(p),
