@@ -14,6 +14,7 @@
  * State y = [θ1, θ2, ω1, ω2].
  */
 import type { Rhs } from '../solvers/ode-types.ts';
+import { scaledProduct } from './scaled-product.ts';
 
 export type PendulumModel = 'linear' | 'nonlinear';
 
@@ -75,10 +76,13 @@ export function coupledEnergies(p: CoupledPendulumParams, y: ArrayLike<number>):
 
 type FrequencyParams = Pick<CoupledPendulumParams, 'm1' | 'm2' | 'k' | 'L' | 'a' | 'g'>;
 
-/** The two linear natural frequencies (rad/s), ascending: in phase, then out of phase. */
+/**
+ * The two linear natural frequencies (rad/s), ascending: in phase, then out of phase. ω1 = √g/√L and
+ * ω2 = hypot(ω1, √(ω2² − ω1²)): g/L and 1/m overflow at valid extremes (L, m = 5e-324) where the frequencies do not.
+ */
 export function linearFrequencies(p: FrequencyParams): [number, number] {
-  const w0sq = p.g / p.L;
-  return [Math.sqrt(w0sq), Math.sqrt(w0sq + couplingSq(p))];
+  const w1 = Math.sqrt(p.g) / Math.sqrt(p.L);
+  return [w1, Math.hypot(w1, couplingRoot(p))];
 }
 
 /**
@@ -87,10 +91,11 @@ export function linearFrequencies(p: FrequencyParams): [number, number] {
  */
 export function beatFrequency(p: FrequencyParams): number {
   const [w1, w2] = linearFrequencies(p);
-  return couplingSq(p) / (w1 + w2);
+  const s = couplingRoot(p);
+  return scaledProduct([s, s], [w1 + w2]);
 }
 
-/** ω2² − ω1² = k a² (1/m1 + 1/m2) / L². */
-function couplingSq(p: FrequencyParams): number {
-  return ((p.k * p.a * p.a) / (p.L * p.L)) * (1 / p.m1 + 1 / p.m2);
+/** √(ω2² − ω1²) = √k a √(m1 + m2)/(L √m1 √m2), as one scaled product (k a²/L² and 1/m overflow or underflow alone). */
+function couplingRoot(p: FrequencyParams): number {
+  return scaledProduct([Math.sqrt(p.k), p.a, Math.sqrt(p.m1 + p.m2)], [p.L, Math.sqrt(p.m1), Math.sqrt(p.m2)]);
 }
