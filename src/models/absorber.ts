@@ -13,7 +13,8 @@
  * ζ_opt = √(3μ / (8 (1 + μ)³)) averages the two conditions that put each peak on its fixed point.
  */
 import type { Rhs } from '../solvers/ode-types.ts';
-import { naturalFrequencies2, steadyState, type LinearSystem } from './frequency-response.ts';
+import { steadyState, type LinearSystem } from './frequency-response.ts';
+import { bidiagonalFrequencies } from './chain-modal.ts';
 
 export interface AbsorberParams {
   m1: number;
@@ -32,14 +33,21 @@ export function absorberSystem(p: AbsorberParams): LinearSystem {
   };
 }
 
-/** ωp, ωa and the two undamped natural frequencies of the coupled pair (rad/s, ascending). */
+/**
+ * ωp, ωa and the two undamped natural frequencies of the coupled pair (rad/s, ascending), those of the chain
+ * wall –k1– m1 –k2– m2 (chain-modal.ts, to a few ulps relative). √m2 is formed as √μ·√m1, since m2 = μ m1 itself
+ * underflows at valid extremes (μ = 1e-13, m1 = 5e-324); ωa (and then ω2) is Infinity only where it exceeds the
+ * largest double, and a coupled frequency below the smallest positive double (or exactly 0, at k2 = 0) is 0.
+ */
 export function absorberFrequencies(p: AbsorberParams): { wp: number; wa: number; w: [number, number] } {
-  const m2 = p.mu * p.m1;
-  return {
-    wp: Math.sqrt(p.k1) / Math.sqrt(p.m1),
-    wa: Math.sqrt(p.k2) / Math.sqrt(m2),
-    w: naturalFrequencies2(p.m1, m2, p.k1 + p.k2, -p.k2, p.k2),
-  };
+  const sm1 = Math.sqrt(p.m1), sk2 = Math.sqrt(p.k2);
+  const wp = Math.sqrt(p.k1) / sm1;
+  const wa = sk2 / (Math.sqrt(p.mu) * sm1);
+  // ωa beyond the doubles: the absorber is practically massless on its spring, it follows m1 (ω1 = ωp to within
+  // (ωp/ωa)² < 1e-284) and the other mode is beyond the doubles too.
+  if (!Number.isFinite(wa)) return { wp, wa, w: [wp, Infinity] };
+  const [w1, w2] = bidiagonalFrequencies([wp, wa], [0, sk2 / sm1]);
+  return { wp, wa, w: [w1 ?? 0, w2 ?? 0] };
 }
 
 export function absorberRhs(p: AbsorberParams, F0: number, Omega: number): Rhs {

@@ -83,6 +83,15 @@ function singularValue(e: readonly number[], n: number, r: number): number | nul
 /** ω_r = σ_r(B) for r = 0 … n−1, ascending (rad/s); null for a frequency below the smallest positive double. */
 export function chainFrequencies(p: ChainMassesSprings): (number | null)[] {
   const { a, b } = chainFactor(p);
+  return bidiagonalFrequencies(a, b);
+}
+
+/**
+ * The singular values σ_r (ascending) of the lower bidiagonal B with diagonal a and subdiagonal b (b[0] unused),
+ * to a few ulps relative; null for one below the smallest positive double (or exactly 0). For a caller that forms
+ * the entries itself, e.g. with √m2 = √μ·√m1 where m2 = μ m1 would underflow.
+ */
+export function bidiagonalFrequencies(a: readonly number[], b: readonly number[]): (number | null)[] {
   const e = golubKahan(a, b);
   return a.map((_, r) => singularValue(e, a.length, r));
 }

@@ -12,7 +12,8 @@
 import type { Rhs } from '../solvers/ode-types.ts';
 import type { Trajectory } from '../core/trajectory.ts';
 import type { Road } from './road-profile.ts';
-import { naturalFrequencies2, steadyState, type LinearSystem } from './frequency-response.ts';
+import { steadyState, type LinearSystem } from './frequency-response.ts';
+import { chainFrequencies } from './chain-modal.ts';
 
 export interface QuarterCarParams {
   mBody: number;
@@ -34,9 +35,14 @@ export function quarterCarSystem(p: QuarterCarParams): LinearSystem {
   };
 }
 
-/** Undamped natural frequencies [body, wheel hop] (rad/s). */
+/**
+ * Undamped natural frequencies [body, wheel hop] (rad/s), those of the chain road –kTire– mWheel –kSusp– mBody
+ * (chain-modal.ts: to a few ulps relative, so kSusp + kTire rounding to kTire does not cost the body mode its digits,
+ * and nothing overflows at masses of 5e-324 kg). A body frequency below the smallest positive double is 0 here.
+ */
 export function quarterCarFrequencies(p: QuarterCarParams): [number, number] {
-  return naturalFrequencies2(p.mBody, p.mWheel, p.kSusp, -p.kSusp, p.kSusp + p.kTire);
+  const [w1, w2] = chainFrequencies({ m: [p.mWheel, p.mBody], k: [p.kTire, p.kSusp] });
+  return [w1 ?? 0, w2 ?? 0];
 }
 
 /** ÿ from the state: the suspension force on the body over its mass. */

@@ -74,7 +74,12 @@ export const absorber = defineDemo({
       notes.push('An undamped natural frequency lies exactly on the FRF grid; there is no steady amplitude there, so that point has no value.');
     }
     if (q.k2 === 0) notes.push('k2 = 0: the absorber is not held by a spring (ωa = 0).');
-    return { values: { wp, wa, w, frf }, notes };
+    // Beyond the doubles: ωa (and ω2) above the largest, ω1 below the smallest positive one (k2 > 0).
+    const big = !Number.isFinite(wa), tiny = q.k2 > 0 && w[0] === 0;
+    if (big) notes.push('The absorber is so light for its spring that ωa = √(k2/m2) and ω2 exceed the largest double (about 1.8e308 rad/s): not given.');
+    if (tiny) notes.push('The lower natural frequency ω1 is below the smallest positive double (5e-324 rad/s) here: not given.');
+    const wOut: (number | null)[] = [tiny ? null : w[0], big ? null : w[1]];
+    return { values: { wp, wa: big ? null : wa, w: wOut, frf }, notes };
   },
   solve(q) {
     const { w } = absorberFrequencies(q);

@@ -20,7 +20,8 @@ type D = Derived<AbsorberDerived>;
 
 function guides(p: P, d: D): { x: number; label: string }[] {
   const { wp, w: [w1, w2] } = d.values;
-  const out = [{ x: w1 / wp, label: 'ω₁' }, { x: w2 / wp, label: 'ω₂' }];
+  // A frequency beyond the doubles (null) has no guide.
+  const out = [{ w: w1, label: 'ω₁' }, { w: w2, label: 'ω₂' }].flatMap((g) => (g.w === null ? [] : [{ x: g.w / wp, label: g.label }]));
   const r = p.Omega / wp;
   if (r <= R_MAX) out.push({ x: r, label: 'Ω' });
   return out;

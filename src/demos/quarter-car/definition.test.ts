@@ -72,7 +72,7 @@ describe('quarter-car definition against the spec', () => {
     expect(frf.Omega[0]).toBeCloseTo(0.1, 14);
     expect(frf.Omega[199]).toBeCloseTo(200, 11);
     ref.undamped_natural_frequencies.forEach((m, i) =>
-      expect(Math.abs(v.w[i] / m.omega_rad_s - 1)).toBeLessThan(1e-9));
+      expect(Math.abs(v.w[i]! / m.omega_rad_s - 1)).toBeLessThan(1e-9));
   });
 });
 

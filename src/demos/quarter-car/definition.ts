@@ -91,7 +91,11 @@ export const quarterCar = defineDemo({
           + 'a real tire would leave the road (this linear model keeps it in contact).');
       }
     }
-    return { values: { w: quarterCarFrequencies(q), frf }, notes };
+    const [w1, w2] = quarterCarFrequencies(q);
+    // Every stiffness is positive, so a body frequency of 0 is one below the smallest positive double.
+    if (w1 === 0) notes.push('The body frequency ω1 is below the smallest positive double (5e-324 rad/s) for these masses and stiffnesses: not given.');
+    const w: [number | null, number] = [w1 === 0 ? null : w1, w2];
+    return { values: { w, frf }, notes };
   },
   solve(q) {
     const road = makeRoad(q, q.tEnd);

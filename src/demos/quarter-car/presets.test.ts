@@ -17,18 +17,18 @@ describe('quarter-car presets say what the page computes', () => {
       const p = { ...defaults(quarterCar.params), ...preset.params } as P;
       const [w1, w2] = quarterCar.derive(p).values.w;
       const zeta = p.cSusp / (2 * Math.sqrt(p.kSusp * p.mBody));
-      expect(preset.description).toContain(`body ${hz(w1).toFixed(1)} Hz`);
+      expect(preset.description).toContain(`body ${hz(w1!).toFixed(1)} Hz`);
       expect(preset.description).toContain(`wheel hop ${hz(w2).toFixed(1)} Hz`);
       expect(preset.description).toContain(`${Math.round(zeta * 100)} % damping`);
       // The About text quotes the same figures.
-      expect(quarterCar.text!.about.replace(/\s+/g, ' ')).toContain(`${hz(w1).toFixed(1)} Hz`);
+      expect(quarterCar.text!.about.replace(/\s+/g, ' ')).toContain(`${hz(w1!).toFixed(1)} Hz`);
       expect(quarterCar.text!.about.replace(/\s+/g, ' ')).toContain(`${hz(w2).toFixed(1)} Hz`);
     });
   }
 
   it('the Sports car\'s body bounce is 1.60 Hz (not the uncoupled √(kSusp/mBody) = 1.72 Hz)', () => {
     const p = { ...defaults(quarterCar.params), ...quarterCar.presets!.find((x) => x.id === 'sports')!.params } as P;
-    expect(hz(quarterCar.derive(p).values.w[0])).toBeCloseTo(1.6, 2);
+    expect(hz(quarterCar.derive(p).values.w[0]!)).toBeCloseTo(1.6, 2);
     expect(quarterCar.presets!.find((x) => x.id === 'sports')!.description).not.toContain('1.7 Hz');
   });
 

@@ -126,7 +126,7 @@ export const quarterCarView = defineView({
       },
       guides: (_p, d) => {
         const [w1, w2] = d.values.w;
-        return [{ x: w1, label: 'ω₁' }, { x: w2, label: 'ω₂' }];
+        return w1 === null ? [{ x: w2, label: 'ω₂' }] : [{ x: w1, label: 'ω₁' }, { x: w2, label: 'ω₂' }];
       },
     },
   ],
