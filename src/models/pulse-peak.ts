@@ -26,7 +26,17 @@ export interface PulsePeak {
 /** Closed-form evaluations one peak may use (about 20 ms). */
 const BUDGET = 400_000;
 
+/** ωn·td below which a pulse is an impulse: uMax = I·ωn·hmax(ζ) to O((ωn td)²) relative, i.e. to about 1e-8. */
+const IMPULSE_LIMIT = 1e-4;
+
+/** ∫f dt/td of each pulse (the impulse per unit F0 and td). */
+const PULSE_AREA: Readonly<Record<PulseShape, number>> = { step: 1, ramp: 1, rectangular: 1, triangular: 0.5, 'decaying-ramp': 0.5, 'half-sine': 2 / Math.PI };
+
 export function pulsePeak(shape: PulseShape, wn: number, zeta: number, td: number): PulsePeak {
+  // A very short pulse: the closed forms of the ramps cancel there (ωn td < 1e-6 loses every digit), the impulse
+  // limit does not, and it stays right down to ωn td = 5e-324.
+  const wt = wn * td;
+  if (isPulse(shape) && wt < IMPULSE_LIMIT) return { uMax: PULSE_AREA[shape] * wt * impulsePeak(zeta), exact: true, evaluations: 0 };
   const resp = pulseResponse(shape, wn, zeta, td);
   const budget: Budget = { evals: BUDGET, exhausted: false };
   let best = 0;
@@ -57,6 +67,22 @@ export function pulsePeak(shape: PulseShape, wn: number, zeta: number, td: numbe
     );
   });
   return { uMax: best, exact: !budget.exhausted, evaluations: BUDGET - budget.evals };
+}
+
+/**
+ * max over τ ≥ 0 of |h(τ)|, h the response of u'' + 2ζu' + u = δ(τ) from rest: e^{−ζτ*} at τ* = atan2(ωd, ζ)/ωd
+ * (ωd = √(1 − ζ²), ζ < 1), 1/e at ζ = 1, and (e^{s1τ*} − e^{s2τ*})/(s1 − s2) at τ* = ln(s2/s1)/(s1 − s2) for ζ > 1.
+ */
+export function impulsePeak(zeta: number): number {
+  if (zeta < 1) {
+    const wd = Math.sqrt((1 - zeta) * (1 + zeta));
+    return Math.exp((-zeta * Math.atan2(wd, zeta)) / wd);
+  }
+  if (zeta === 1) return Math.exp(-1);
+  const q = Math.sqrt((zeta - 1) * (zeta + 1));
+  const s1 = -1 / (zeta + q), s2 = -(zeta + q); // s1 = −ζ + q without cancellation (s1 s2 = 1)
+  const tau = Math.log(s2 / s1) / (s1 - s2);
+  return (Math.exp(s1 * tau) - Math.exp(s2 * tau)) / (s1 - s2);
 }
 
 /** f = a + b(t − t0): u_p = a − 2ζb/ωn + b(t − t0), a straight line. */
