@@ -4,7 +4,7 @@
  * notice when the deterministic step cap stops a solve early.
  */
 import { dopri5, DEFAULT_ATOL, DEFAULT_RTOL } from '../solvers/dopri5.ts';
-import type { OdeSolution, Rhs } from '../solvers/ode-types.ts';
+import type { OdeOptions, OdeSolution, Rhs } from '../solvers/ode-types.ts';
 import { segmentOf } from '../solvers/segment-of.ts';
 import type { Trajectory } from '../core/trajectory.ts';
 import { fromOde, type ChannelMap } from './ode-trajectory.ts';
@@ -29,6 +29,12 @@ export interface TimeSystem {
    * truncated solve needed. Leave it out when nothing oscillates (ζ ≥ 1): the notice then counts steps.
    */
   shortestPeriod?: number;
+  /**
+   * ω (1/s): the integrator runs in the dimensionless time τ = ω s, so rhs gives dy/dτ and a state's rates are per
+   * unit τ (tEnd, breakpoints, the channel map and the notice stay in seconds). For a motion whose rates overflow
+   * in seconds — ωn²x at ωn ≈ 6e162 rad/s (m = 5e-324 kg) — but not in τ.
+   */
+  timeScale?: number;
   maxSteps?: number;
 }
 
@@ -56,9 +62,21 @@ export function integrate(sys: TimeSystem, channels: readonly string[], map: Cha
   const cap = sys.maxSteps ?? stepCap(n);
   const sol = start >= sys.tEnd
     ? atRest(sys.y0, sys.tEnd)
-    : restingUntil(start, sys.y0, sys.tEnd, dopri5(sys.rhs, 0, sys.y0, sys.tEnd - start, { rtol: DEFAULT_RTOL, atol, breakpoints: bps, maxSteps: cap }));
+    : restingUntil(start, sys.y0, sys.tEnd, scaledSolve(sys, sys.tEnd - start, { rtol: DEFAULT_RTOL, atol, breakpoints: bps, maxSteps: cap }));
   const notice = sol.truncated ? truncationNotice(sol.truncated, sol.tReached, sys, cap) : false;
   return fromOde(sol, channels, map, (t) => segmentOf(bps, t - start), notice);
+}
+
+/** dopri5 over s in [0, span], or in τ = ω s when sys.timeScale = ω is set, seen in s. */
+function scaledSolve(sys: TimeSystem, span: number, opts: OdeOptions & { breakpoints: readonly number[] }): OdeSolution {
+  const w = sys.timeScale;
+  if (w === undefined || w === 1) return dopri5(sys.rhs, 0, sys.y0, span, opts);
+  const sol = dopri5(sys.rhs, 0, sys.y0, span * w, { ...opts, breakpoints: opts.breakpoints.map((b) => b * w) });
+  return {
+    dimension: sol.dimension, t0: 0, tEnd: span, stats: sol.stats, truncated: sol.truncated,
+    tReached: sol.truncated ? Math.min(span, sol.tReached / w) : span,
+    at: (s, out) => sol.at(s * w, out),
+  };
 }
 
 /** A solution in s = t − start seen in t: y0 until start (at rest), then the solution. */

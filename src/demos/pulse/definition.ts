@@ -45,7 +45,7 @@ export const pulse = defineDemo({
     const wn = naturalFrequency(p.k, p.m);
     const Tn = (2 * Math.PI) / wn;
     const notes: string[] = [];
-    const peak = pulsePeak(p.shape, wn, p.zeta, p.td);
+    const peak = normalizedPeak(p, wn);
     if (!peak.exact) notes.push('The load lasts so many oscillations that the peak search stopped early: uMax is the largest peak found, a lower bound.');
     let tdOverTn: number | null = p.td / Tn;
     if (p.shape === 'step') {
@@ -61,6 +61,14 @@ export const pulse = defineDemo({
 });
 
 /**
+ * uMax depends on ωn and td only through ωn·td (in τ = ωn t the equation is u'' + 2ζu' + u = f(τ/(ωn td))), so the
+ * peak is found in normalized time, ωn = 1: ωn² itself overflows at m = 5e-324 (ωn ≈ 6e162 rad/s), ωn·td does not.
+ */
+function normalizedPeak(p: PulseParams, wn: number): ReturnType<typeof pulsePeak> {
+  return pulsePeak(p.shape, 1, p.zeta, p.shape === 'step' ? 1 : wn * p.td);
+}
+
+/**
  * The motion in u = x/xs (xs = F0/k, the static deflection): ü = ωn²(F/F0 − u) − 2ζωn u̇. The model is linear, so
  * x = xs·u exactly, and u stays right where x itself is tiny (F0 = 5e-324 N).
  */
@@ -69,19 +77,21 @@ function solveNormalized(p: PulseParams, xs: number): Trajectory {
   const segs = loadSegments(p.shape, p.td);
   // The tolerance follows the motion's true size, uMax (exact, from the closed form): a very short pulse moves
   // the block far less than xs, and an absolute tolerance of 1e-12 would then swamp it.
-  const size = Math.min(Math.max(pulsePeak(p.shape, wn, p.zeta, p.td).uMax, 1e-30), 1);
+  const size = Math.min(Math.max(normalizedPeak(p, wn).uMax, 1e-30), 1);
   const { F0, zeta } = p;
   const w2 = wn * wn;
+  // ωn² beyond the doubles (m = 5e-324 kg: ωn ≈ 6e162 rad/s): the same equation in τ = ωn t, u'' = f − u − 2ζu'.
+  const tau = !Number.isFinite(w2);
   return integrate(
     {
       // Each step uses its own segment's load formula, so steps ending on a corner integrate it exactly.
-      rhs: (t, y, d, seg) => {
-        d[0] = y[1];
-        d[1] = w2 * (segmentLoad(segs[seg], t) - y[0]) - 2 * zeta * wn * y[1];
-      },
+      rhs: tau
+        ? (s, y, d, seg) => { d[0] = y[1]; d[1] = segmentLoad(segs[seg], s / wn) - y[0] - 2 * zeta * y[1]; }
+        : (t, y, d, seg) => { d[0] = y[1]; d[1] = w2 * (segmentLoad(segs[seg], t) - y[0]) - 2 * zeta * wn * y[1]; },
+      timeScale: tau ? wn : undefined,
       y0: [0, 0],
       tEnd: p.tEnd,
-      scale: [size, size * wn],
+      scale: [size, tau ? size : size * wn],
       breakpoints: loadBreakpoints(p.shape, p.td),
       shortestPeriod: oscillationPeriod(wn, p.zeta),
     },
