@@ -2,7 +2,7 @@ import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
 import fs from 'node:fs';
 import { PULSE_SHAPES, isPulse, loadBreakpoints, type PulseShape } from './pulse-load.ts';
-import { pulsePeak, shockSpectrum } from './pulse-peak.ts';
+import { impulsePeak, pulsePeak, shockSpectrum } from './pulse-peak.ts';
 import { pulseResponse } from './pulse-response.ts';
 import { sharedPath } from '../../tests/support/shared-dir.ts';
 
@@ -146,6 +146,24 @@ describe('shockSpectrum(shape, zeta, ratios)', () => {
         for (const rho of ratios) evals += pulsePeak(shape, TWO_PI, zeta, rho).evaluations;
         expect(evals / ratios.length, `${shape} ζ=${zeta}`).toBeLessThan(400);
       }
+    }
+  });
+});
+
+describe('impulsePeak (the limit of a very short pulse)', () => {
+  it('is the peak of the unit impulse response: 1 undamped, 1/e critical, and the rectangular pulse\'s uMax/(ωn td) as td → 0', () => {
+    expect(impulsePeak(0)).toBe(1);
+    expect(impulsePeak(1)).toBeCloseTo(Math.exp(-1), 15);
+    for (const zeta of [0.1, 0.7, 0.999, 1.001, 2, 100]) {
+      // At ωn td = 1e-3 the rectangular pulse is the impulse to O(1e-6) (the closed form, not the limit).
+      expect(Math.abs(pulsePeak('rectangular', 1, zeta, 1e-3).uMax / 1e-3 / impulsePeak(zeta) - 1)).toBeLessThan(1e-5);
+    }
+  });
+  it('takes over below ωn td = 1e-4 continuously, and stays finite down to ωn td = 5e-324', () => {
+    for (const shape of ['triangular', 'decaying-ramp', 'half-sine', 'rectangular'] as const) {
+      const above = pulsePeak(shape, 1, 0.1, 1.0001e-4).uMax / 1.0001e-4, below = pulsePeak(shape, 1, 0.1, 0.9999e-4).uMax / 0.9999e-4;
+      expect(Math.abs(above / below - 1)).toBeLessThan(1e-6);
+      expect(Number.isFinite(pulsePeak(shape, 1e-300, 0.1, 5e-324).uMax)).toBe(true);
     }
   });
 });
