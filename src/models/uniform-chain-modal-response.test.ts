@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { modalFreeResponse } from './uniform-chain-modal-response.ts';
+import { creepResponse, modalFreeResponse } from './uniform-chain-modal-response.ts';
 
 describe('one modal coordinate, free', () => {
   it('is a function of ωt alone (u0 = 0): the same at ω = 1 and at ω = 4.5e161, where ω² overflows', () => {
@@ -23,6 +23,18 @@ describe('one modal coordinate, free', () => {
       const [x, v] = r.at(t);
       expect(x).toBeCloseTo(0.2 * Math.cos(3 * t) - (0.5 / 3) * Math.sin(3 * t), 14);
       expect(v).toBeCloseTo(-0.6 * Math.sin(3 * t) - 0.5 * Math.cos(3 * t), 14);
+    }
+  });
+});
+
+describe('creepResponse (the limit ζ → ∞ from rest)', () => {
+  it('matches the exact overdamped response at ζ = 1e6 once the fast part has gone, with the slow rate ω/(2ζ)', () => {
+    const w = 3, zeta = 1e6, eta0 = 0.2;
+    const exact = modalFreeResponse(w, zeta, eta0, 0), creep = creepResponse(w / (2 * zeta), eta0);
+    for (const t of [1e-3, 1, 1e5, 1e6]) {
+      const [x, v] = exact.at(t), [xc, vc] = creep.at(t);
+      expect(Math.abs(xc / x - 1)).toBeLessThan(1e-9);
+      expect(Math.abs(vc / v - 1)).toBeLessThan(1e-6);
     }
   });
 });

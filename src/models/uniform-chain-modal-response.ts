@@ -60,3 +60,18 @@ export function modalFreeResponse(w: number, zeta: number, eta0: number, u0: num
     },
   };
 }
+
+/**
+ * The limit ζ → ∞ from rest (η̇(0) = 0), for a damping ratio too large for the forms above (ζ² overflows from
+ * ζ ≈ 1.3e154, and ζ itself can exceed the doubles): η = η0 e^{−λt}, η̇ = −λη, with λ = ω/(ζ + √(ζ² − 1)) → ω/(2ζ)
+ * the slow decay rate (given by the caller, since ω/(2ζ) is finite where ζ is not). The fast part starts at
+ * η0 λ/(2ζω) ≈ η0/(4ζ²) and is gone after 1/(2ζω): below any double's resolution of η0.
+ */
+export function creepResponse(rate: number, eta0: number): ModalResponse {
+  return {
+    at(t) {
+      const e = eta0 * Math.exp(-rate * t);
+      return [e, -rate * e];
+    },
+  };
+}

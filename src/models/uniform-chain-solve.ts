@@ -1,7 +1,8 @@
 /**
  * The `chain` time history by exact modal superposition (no integrator: the closed form is exact and fast):
  *   x(t) = Σ_r φ_r η_r(t),  η_r(0) = φ_r·x(0)/(φ_r·φ_r),  η̇_r(0) = 0 (every start is at rest),
- * each η_r the exact free response of η̈ + 2ζ_r ω_r η̇ + ω_r² η = 0 with ζ_r = c ω_r/(2k): the dashpots sit
+ * each η_r the exact free response of η̈ + 2ζ_r ω_r η̇ + ω_r² η = 0 with ζ_r = c ω_r/(2k) (for ζ_r > 1e150 its limit,
+ * a creep at the rate k/c, uniform-chain-modal-response.ts): the dashpots sit
  * beside equal springs, so C = (c/k) K and the undamped sine modes (uniform-chain.ts) uncouple it exactly
  * (K φ_r = m ω_r² φ_r gives C φ_r = m (c/k) ω_r² φ_r). The sine modes are orthogonal, so the projection is exact.
  * Channels x1…xN (m), v1…vN (m/s). A frame costs N modal responses plus an N×N sum: O(N²), 40 000 products at N = 200.
@@ -9,7 +10,8 @@
 import { fromFunction, type Trajectory } from '../core/trajectory.ts';
 import { uniformChainModes, type UniformChainParams } from './uniform-chain.ts';
 import { clampToN, initialShape } from './uniform-chain-init.ts';
-import { modalFreeResponse, type ModalResponse } from './uniform-chain-modal-response.ts';
+import { creepResponse, modalFreeResponse, type ModalResponse } from './uniform-chain-modal-response.ts';
+import { scaledProduct } from './scaled-product.ts';
 
 /** x1…xN, v1…vN. */
 export function uniformChainChannels(N: number): string[] {
@@ -22,7 +24,12 @@ export function solveUniformChain(p: UniformChainParams): Trajectory {
   const { w, modes } = uniformChainModes(N, p.ends, p.m, p.k);
   const x0 = initialShape(p);
   const eta0 = modalAmplitudes(p, modes, x0);
-  const responses: ModalResponse[] = w.map((wr, r) => modalFreeResponse(wr, (p.c * wr) / (2 * p.k), eta0[r], 0));
+  // ζ_r = c ω_r/(2k) as a scaled product; beyond 1e150 (or the doubles: c = 1e-9 at m = k = 5e-324) the mode creeps
+  // at its slow rate ω_r/(2ζ_r) = k/c.
+  const responses: ModalResponse[] = w.map((wr, r) => {
+    const zeta = scaledProduct([p.c, wr], [2, p.k]);
+    return zeta > 1e150 ? creepResponse(p.k / p.c, eta0[r]) : modalFreeResponse(wr, zeta, eta0[r], 0);
+  });
   // Modes that start at exactly 0 stay there: skipping them keeps a single-mode start exactly single-mode.
   const active = eta0.map((e, r) => (e !== 0 ? r : -1)).filter((r) => r >= 0);
   const eta = new Float64Array(N), deta = new Float64Array(N);

@@ -75,6 +75,10 @@ describe('extreme valid values: right or plainly absent (issue 16)', () => {
     expect([d.values.zeta1, d.values.zetaN]).toEqual([null, null]);
     expect(d.notes).toMatch(/exceeds the largest double/);
     expect(Number.isFinite(num(d.values.w1))).toBe(true);
+    // Its run: ζ ≈ 1.4e314, the mass creeps back at the rate k/c = 5e-315 1/s (the modal response was NaN).
+    const model = findDemo('chain')!;
+    const traj = model.solve({ ...defaults(model.params), N: 1, ends: 'fixed-fixed', m: 5e-324, k: 5e-324, c: 1e-9, init: 'pluck', amp: 0.1, tEnd: 1 });
+    expect(traj.at(1).x1).toBe(0.1);
   });
 
   it('coupled-pendulums: ω1 = √g/√L, ω2 by hypot (were Infinity and NaN at L = a = m1 = 5e-324)', () => {
