@@ -1,5 +1,5 @@
 import { describe, it, expect } from 'vitest';
-import { PULSE_SHAPES, isPulse, loadAt, loadBreakpoints, loadSegments, segmentIndex } from './pulse-load.ts';
+import { PULSE_SHAPES, isPulse, loadAt, loadBreakpoints, loadSegments, segmentIndex, segmentLoad } from './pulse-load.ts';
 
 describe('load shapes (spec: pulse)', () => {
   const td = 2;
@@ -30,5 +30,22 @@ describe('load shapes (spec: pulse)', () => {
     }
     expect(isPulse('step') || isPulse('ramp')).toBe(false);
     expect(['rectangular', 'triangular', 'decaying-ramp', 'half-sine'].every((s) => isPulse(s as never))).toBe(true);
+  });
+});
+
+describe('segmentLoad at a subnormal td (the slopes 1/td, 2/td and π/td overflow)', () => {
+  it('stays finite and in [0, 1] on every piece, with the ordinary value at the corners', () => {
+    for (const shape of PULSE_SHAPES) {
+      for (const td of [5e-324, 3.5e-323, 1e-310]) {
+        const segs = loadSegments(shape, td);
+        for (const t of [0, 5e-324, td / 2, td, 2 * td]) {
+          const f = segmentLoad(segs[segmentIndex(segs, t)], t);
+          expect(Number.isFinite(f), `${shape} td=${td} t=${t}`).toBe(true);
+          expect(f).toBeGreaterThanOrEqual(0);
+          expect(f).toBeLessThanOrEqual(1);
+        }
+        expect(segmentLoad(segs[0], 0)).toBe(shape === 'rectangular' || shape === 'step' || shape === 'decaying-ramp' ? 1 : 0);
+      }
+    }
   });
 });

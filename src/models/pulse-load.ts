@@ -52,9 +52,16 @@ export function loadSegments(shape: PulseShape, td: number): LoadSegment[] {
   }
 }
 
-/** f on a given piece (the piece's own formula, so a step ending on a corner still sees its own load). */
+/**
+ * f on a given piece (the piece's own formula, so a step ending on a corner still sees its own load). At td below
+ * about 1e-308 the slope b = ±1/td or ±2/td and Ω = π/td overflow: then f is formed from the fraction of the piece
+ * elapsed, (t − start)/(end − start), since every sloped piece changes f by exactly ±1.
+ */
 export function segmentLoad(s: LoadSegment, t: number): number {
-  return s.kind === 'linear' ? s.a + s.b * (t - s.start) : Math.sin(s.omega * t);
+  if (s.kind === 'sine') return Number.isFinite(s.omega) ? Math.sin(s.omega * t) : Math.sin(Math.PI * (t / s.end));
+  if (Number.isFinite(s.b)) return s.a + s.b * (t - s.start);
+  const dt = t - s.start;
+  return dt === 0 ? s.a : s.a + Math.sign(s.b) * Math.min(1, dt / (s.end - s.start));
 }
 
 /** The index of the piece that holds t (right-continuous: a corner belongs to the later piece). */
