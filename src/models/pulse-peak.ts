@@ -37,6 +37,8 @@ export function pulsePeak(shape: PulseShape, wn: number, zeta: number, td: numbe
   // limit does not, and it stays right down to ωn td = 5e-324.
   const wt = wn * td;
   if (isPulse(shape) && wt < IMPULSE_LIMIT) return { uMax: PULSE_AREA[shape] * wt * impulsePeak(zeta), exact: true, evaluations: 0 };
+  // So short a ramp is a step delayed by td/2: the same peak to O((ωn td)²).
+  if (shape === 'ramp' && wt < IMPULSE_LIMIT) return pulsePeak('step', wn, zeta, td);
   const resp = pulseResponse(shape, wn, zeta, td);
   const budget: Budget = { evals: BUDGET, exhausted: false };
   let best = 0;

@@ -24,7 +24,10 @@ it('the registry holds demos with distinct ids', () => {
   expect(new Set(demos.map((d) => d.id)).size).toBe(demos.length);
 });
 
-/** VL_EXTREME=1 adds the 'extreme' tier (down to the smallest subnormal); not in npm test: it still finds non-finite outputs in 9 demos. */
+/**
+ * VL_EXTREME=1 adds the 'extreme' tier (down to the smallest subnormal); not in npm test (its classes are named cases in
+ * extreme-cases.test.ts). It still finds forced's channel xs at ±Infinity where X is beyond the doubles (k = 5e-324).
+ */
 const EXTREME = process.env.VL_EXTREME === '1';
 
 for (const model of demos) {
@@ -35,7 +38,7 @@ for (const model of demos) {
         check(fc.property(modelParamsArb(model, { tier: 'extreme' }), (p) => {
           checkDerived(model, p);
           if (model.kind === 'time') for (const traj of boundedSolves(model, p, budget)) checkTrajectory(model, p, traj);
-        }), runs(300));
+        }), runs(model.id === 'friction' ? 30 : 300)); // friction: its derive runs the whole event-located solve (below)
       }, TIMEOUT);
     }
 
