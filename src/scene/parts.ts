@@ -33,7 +33,7 @@ export function dashpot(stage: Stage, opts: { width?: number } = {}): DashpotPar
   };
 }
 
-export interface BlockPart { set(cx: number, cy: number): void; label(text: string): void }
+export interface BlockPart { el: SVGGElement; set(cx: number, cy: number): void; label(text: string): void }
 
 export function block(stage: Stage, w: number, h: number, text = ''): BlockPart {
   const g = svgEl('g', { class: 'part-block' }, stage.layer);
@@ -41,6 +41,7 @@ export function block(stage: Stage, w: number, h: number, text = ''): BlockPart 
   const t = svgEl('text', { x: 0, y: 5, 'text-anchor': 'middle', class: 'part-label' }, g);
   t.textContent = text;
   return {
+    el: g,
     set(cx, cy) { g.setAttribute('transform', `translate(${cx.toFixed(2)} ${cy.toFixed(2)})`); },
     label(s) { t.textContent = s; },
   };

@@ -28,6 +28,8 @@ export interface PendulumPose {
 }
 
 export interface PendulumPart {
+  /** The bob (what a drag grabs). */
+  bob: SVGCircleElement;
   set(pose: PendulumPose): void;
   show(on: boolean): void;
 }
@@ -51,6 +53,7 @@ export function pendulum(stage: Stage, style: PendulumStyle = {}): PendulumPart 
   const text = style.label ? svgEl('text', { class: 'part-label pendulum-label', 'text-anchor': 'middle' }, g) : null;
   if (text) text.textContent = style.label ?? '';
   return {
+    bob,
     set(p) {
       const b = pointOnRod(p.x, p.y, p.angle, p.length);
       // The rod stops at the bob's rim, so a ghost's dashes do not run through it.

@@ -2,6 +2,7 @@
 import { svgEl } from '../dom/svg.ts';
 import { uid } from '../dom/html.ts';
 import { keepTextReadable } from './readable-text.ts';
+import type { DragHandle } from './drag-handle.ts';
 
 export interface Stage {
   svg: SVGSVGElement;
@@ -11,6 +12,8 @@ export interface Stage {
   height: number;
   /** url(#…) of the hatch pattern for walls and ground. */
   hatch: string;
+  /** The draggable bodies the scene declared (drag-handle.ts). */
+  handles: DragHandle[];
 }
 
 export function createStage(container: HTMLElement, width: number, height: number, label: string): Stage {
@@ -22,5 +25,5 @@ export function createStage(container: HTMLElement, width: number, height: numbe
   const layer = svgEl('g', {}, svg);
   container.replaceChildren(svg);
   keepTextReadable(svg, width, height);
-  return { svg, layer, width, height, hatch: `url(#${id})` };
+  return { svg, layer, width, height, hatch: `url(#${id})`, handles: [] };
 }

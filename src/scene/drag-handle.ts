@@ -1,0 +1,83 @@
+/**
+ * Draggable bodies. A scene declares, while it builds, which of its elements set which initial-condition key and
+ * how a pointer position (SVG user units) maps to that key's value; the shell (src/shell/drag-handles.ts) wires
+ * the pointer, the keyboard and ARIA, and sets the key through the store like a slider. A body without a key
+ * (the demo starts from rest) is declared too, with the reason, so the drawing says so instead of ignoring a drag.
+ *
+ * The mapping is taken at the grab, from the drawing's scale at that moment, and the scene holds that scale
+ * (`scaleHold`) until the release: the body stays under the pointer while the drawing would otherwise rescale
+ * to the new motion after every change.
+ */
+import type { Params } from '../core/param.ts';
+import type { Stage } from './stage.ts';
+
+export interface Point { x: number; y: number }
+
+export interface DragHandle {
+  /** The body the pointer grabs. */
+  el: SVGGraphicsElement;
+  /** What it is, for its accessible name: "Block", "Bob of pendulum 1". */
+  name: string;
+  /** The number key it sets; absent when the body has no initial-condition key (then `why` says so). */
+  key?: string;
+  /** Keys set together with it, e.g. the chain's { init: 'mass', j: 4 }. */
+  also?: Params;
+  /** The body's start value now, where it is not simply the key's (a chain mass's x_j(0) under a pluck). */
+  value?(p: Params): number;
+  /** At the grab (`at`): the key's value as a function of the pointer, at the drawing's current scale. */
+  grab?(at: Point): (pt: Point) => number;
+  /** The drag is over: the drawing may rescale. */
+  release?(): void;
+  /** The tooltip of a body with no key: why it cannot be dragged. */
+  why?: string;
+}
+
+/** Declare a draggable body of the scene (the shell wires it after the scene is built). */
+export function draggable(stage: Stage, h: DragHandle): void {
+  h.el.classList.add('drag-handle');
+  stage.handles.push(h);
+}
+
+/** A display scale held while a drag lasts: `use(k)` is k except between `hold()` and `free()`. */
+export interface ScaleHold { use(k: number): number; hold(): number; free(): void }
+
+export function scaleHold(): ScaleHold {
+  let last = 1;
+  let held: number | null = null;
+  return {
+    use(k) { last = held ?? k; return last; },
+    hold() { held = last; return last; },
+    free() { held = null; },
+  };
+}
+
+/**
+ * A body drawn at `rest + value·scale` along one axis, now at `body`, grabbed at `grabbed` (px): the value that
+ * keeps the grabbed point of the body under the pointer coordinate `c`. Non-finite or zero scale gives NaN (the
+ * shell ignores it).
+ */
+export function alongAxis(rest: number, scale: number, body: number, grabbed: number): (c: number) => number {
+  const offset = grabbed - body;
+  return (c) => (Number.isFinite(scale) && scale !== 0 ? (c - offset - rest) / scale : Number.NaN);
+}
+
+/** The angle (rad, from the downward vertical, positive towards +x) of point `pt` around the pivot, in (−π, π]. */
+export function angleAround(pivot: Point, pt: Point): number {
+  return Math.atan2(pt.x - pivot.x, pt.y - pivot.y);
+}
+
+/** An angle brought into (−π, π]. */
+export function wrapAngle(a: number): number {
+  const w = a - 2 * Math.PI * Math.round(a / (2 * Math.PI));
+  return w <= -Math.PI ? w + 2 * Math.PI : w;
+}
+
+/**
+ * A rod at `angle` around `pivot`, grabbed at `grabbed`: its new angle follows the pointer's turn around the
+ * pivot (wrapped, so a drag over the top goes on from −π), keeping the grabbed point's offset from the rod.
+ */
+export function turnAround(pivot: Point, angle: number, grabbed: Point): (pt: Point) => number {
+  const a0 = angleAround(pivot, grabbed);
+  const start = wrapAngle(angle);
+  return (pt) => wrapAngle(start + wrapAngle(angleAround(pivot, pt) - a0));
+}
