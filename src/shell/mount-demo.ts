@@ -34,6 +34,7 @@ import { createStore } from './store.ts';
 import { createFrameScheduler } from './frame-scheduler.ts';
 import { recompute, redrawPlots, showFrame, type BoundViews, type Solved } from './view-bindings.ts';
 import { reportedFrame, type DemoHandle } from './demo-handle.ts';
+import { installDragHandles } from './drag-handles.ts';
 
 export type { DemoHandle } from './demo-handle.ts';
 
@@ -155,6 +156,20 @@ export function mountDemo(view: AnyView): DemoHandle {
   }
 
   let solved: Solved = recompute(model, views, params(), store.get().time);
+  // Dragging a body sets its key like a slider (the scheduler), showing the start (t = 0) while it moves.
+  const refreshHandles = installDragHandles(stage.svg, stage.handles, model.params, {
+    params, locked: () => store.get().lock, units: () => units,
+    pause: () => { const was = clock.playing(); clock.pause(); showClock(); return was; },
+    set: (patch) => { if (solved.t !== 0) showTime(0); request(patch); },
+    end: (changed, was) => {
+      scheduler.flush();
+      showTime(solved.t, true);
+      if (changed ? !matchMedia('(prefers-reduced-motion: reduce)').matches : was) clock.play();
+      showClock();
+      writeState();
+    },
+  });
+  store.subscribe((_, changed) => { if (changed.has('params')) refreshHandles(); });
   if (parsed.state.t !== null && parsed.state.t > solved.traj.tReached) {
     notices.set('url', [...parsed.notices, msg.timeClamped(parsed.state.t, solved.traj.tReached)]);
   }
@@ -178,6 +193,7 @@ export function mountDemo(view: AnyView): DemoHandle {
     applyTheme(theme);
     store.update({ options: withDisplayOptions(store.get().options, s) });
     ctx.refresh();
+    refreshHandles();
     writeState();
   });
   toolbar(need('toolbar'), ctx, () => display.open());

@@ -81,6 +81,9 @@ export const en = {
   gallery: 'Gallery',
   keptValue: (sym: string, range: string, kept: string) => `${sym} must be ${range}; kept ${kept}.`,
   valueIn: (label: string, sym: string, unit: string) => `${label} (${sym}) value${unit ? ` in ${unit}` : ''}`,
+  dragName: (body: string, label: string, sym: string) => `${body}: ${label} (${sym})`,
+  dragHint: (sym: string) => `Drag to set ${sym}, or focus and use the arrow keys (Shift: ten steps). It then plays from t = 0.`,
+  dragLocked: (sym: string) => `${sym} is fixed by this assignment: it cannot be dragged.`,
 };
 
 export type Messages = typeof en;
