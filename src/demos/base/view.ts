@@ -33,6 +33,7 @@ type P = ParamsOfDemo<typeof base>;
 export const baseView = defineView({
   model: base,
   scene: withBaseLabel(springDamperBlock<P>({
+    dragKey: 'x0',
     label: 'A block on a spring and dashpot whose wall (the base) is shaken back and forth',
     amplitude: baseDisplayAmplitude,
     baseChannel: 'z',

@@ -10,6 +10,7 @@ type P = ParamsOfDemo<typeof free>;
 export const freeView = defineView({
   model: free,
   scene: springDamperBlock<P>({
+    dragKey: 'x0',
     label: 'A block attached to a wall by a spring and a dashpot',
     amplitude: (p) => freeResponseSize(p.x0, p.v0, naturalFrequency(p.k, p.m)),
     showDashpot: (p) => p.zeta > 0,

@@ -25,6 +25,7 @@ export const pulseView = defineView({
     amplitude: (p) => (2 * p.F0) / p.k,
     force: { channel: 'F', max: (p) => p.F0 },
     showDashpot: (p) => p.zeta > 0,
+    noDrag: 'The block starts from rest (the load pulse moves it): there is no start to drag.',
   }),
   plots: [
     {

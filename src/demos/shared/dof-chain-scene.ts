@@ -9,6 +9,7 @@ import type { SceneSpec } from '../../scene/scene-spec.ts';
 import { block, dashpot, label, scaleBar, spring, wall } from '../../scene/parts.ts';
 import { displayGain } from '../../scene/transform.ts';
 import { lengthText, niceLength } from '../../scene/nice-length.ts';
+import { alongAxis, draggable, scaleHold } from '../../scene/drag-handle.ts';
 
 export interface ChainSceneOptions<P extends Params, D extends DerivedValues> {
   count: number;
@@ -17,6 +18,8 @@ export interface ChainSceneOptions<P extends Params, D extends DerivedValues> {
   amplitude: (p: P, d: Derived<D>) => number;
   /** Whether element i (1-based: k_i, c_i) has a dashpot to draw. */
   showDashpot: (p: P, i: number) => boolean;
+  /** The initial-displacement key each block's drag sets (x10, x20, …). */
+  dragKeys?: readonly string[];
 }
 
 const SUB = ['₀', '₁', '₂', '₃', '₄', '₅', '₆', '₇', '₈', '₉'];
@@ -45,13 +48,21 @@ export function chainScene<P extends Params, D extends DerivedValues>(o: ChainSc
       const bar = scaleBar(stage);
       const barLabel = label(stage, 'rest-mark');
       label(stage, 'rest-mark').set('▾ rest positions', WALL_EDGE - 26, 26, 'start');
+      const hold = scaleHold();
+      const at = [...restX];
+      o.dragKeys?.forEach((key, i) => draggable(stage, {
+        el: blocks[i].el, name: `Block ${i + 1}`, key,
+        grab: (g) => { const x = alongAxis(restX[i], hold.hold(), at[i], g.x); return (pt) => x(pt.x); },
+        release: () => hold.free(),
+      }));
       return (p, f, d) => {
         // The largest motion is drawn as 0.35 of a spring: neighbours can never meet (≥ 0.3 of it stays).
         const gain = displayGain(o.amplitude(p, d), 0.35 * rest, PX_PER_M);
-        const s = PX_PER_M * gain;
+        const s = hold.use(PX_PER_M * gain);
         let left = WALL_EDGE;
         for (let i = 0; i < n; i++) {
           const bx = restX[i] + f[`x${i + 1}`] * s;
+          at[i] = bx;
           blocks[i].set(bx, cy);
           const right = bx - bw / 2;
           const withDash = o.showDashpot(p, i + 1);

@@ -45,6 +45,7 @@ export function chainView<const I extends number>(o: ChainViewOptions<I>): AnyVi
       label: `${count} blocks in a row, joined to a wall and to each other by springs and dashpots`,
       amplitude: (p, d) => (d.values.modes ? Math.max(...peakBound(d.values.modes, content(p, d).amplitude)) : Math.max(...chainParamsOf(p, masses).x0.map(Math.abs)) || 0.1),
       showDashpot: (p, i) => p[`c${masses[i - 1]}`] > 0,
+      dragKeys: masses.map((i) => `x${i}0`),
     }),
     plots: [
       {
