@@ -8,6 +8,7 @@ import type { Params } from '../../core/param.ts';
 import type { SceneSpec } from '../../scene/scene-spec.ts';
 import { formatValue } from '../../core/format.ts';
 import { arrow, block, dashpot, label, scaleBar, spring, wall } from '../../scene/parts.ts';
+import { draggable } from '../../scene/drag-handle.ts';
 import { setAttrs, svgEl } from '../../dom/svg.ts';
 import { lengthText, niceLength } from '../../scene/nice-length.ts';
 
@@ -35,12 +36,13 @@ export function absorberBlockSize(mu: number): number {
 }
 
 /** A block like parts.ts's, whose size can change with the parameters. */
-function sizedBlock(parent: SVGGElement, text: string): { set(cx: number, cy: number, w: number, h: number): void } {
+function sizedBlock(parent: SVGGElement, text: string): { el: SVGGElement; set(cx: number, cy: number, w: number, h: number): void } {
   const g = svgEl('g', { class: 'part-block' }, parent);
   const rect = svgEl('rect', { rx: 4 }, g);
   const t = svgEl('text', { x: 0, y: 5, 'text-anchor': 'middle', class: 'part-label' }, g);
   t.textContent = text;
   return {
+    el: g,
     set(cx, cy, w, h) {
       setAttrs(rect, { x: -w / 2, y: -h / 2, width: w, height: h });
       g.setAttribute('transform', `translate(${cx.toFixed(2)} ${cy.toFixed(2)})`);
@@ -67,6 +69,9 @@ export function absorberScene<P extends Params, D extends DerivedValues>(o: Abso
       const force = arrow(stage, 'part-arrow force-arrow');
       const bar = scaleBar(stage);
       const barLabel = label(stage, 'rest-mark');
+      for (const [el, name] of [[m1.el, 'Main mass'], [m2.el, 'Absorber mass']] as const) {
+        draggable(stage, { el, name, why: `The ${name.toLowerCase()} starts from rest (the harmonic force drives it): there is no start to drag.` });
+      }
       return (p, f, d) => {
         const s2 = absorberBlockSize(o.mu(p));
         const w2 = s2 * 1.1;

@@ -11,6 +11,7 @@ import { pendulum, pointOnRod } from '../../scene/pendulum-part.ts';
 import { setAttrs, svgEl } from '../../dom/svg.ts';
 import type { Stage } from '../../scene/stage.ts';
 import { lengthText, niceLength } from '../../scene/nice-length.ts';
+import { draggable, turnAround } from '../../scene/drag-handle.ts';
 
 const W = 760, H = 340;
 const CEIL_Y = 30, ROD_PX = 230, GAP = 300;
@@ -44,10 +45,17 @@ export function pendulumPairScene<P extends PairParams, D extends DerivedValues>
       const angleLabels = PIVOTS.map((x, i) => angleLabel(stage, x + (i === 0 ? -16 : 16), CEIL_Y + 22, i === 0 ? 'end' : 'start'));
       const bar = scaleBar(stage);
       const note = label(stage, 'rest-mark');
+      const shown = [0, 0];
+      PIVOTS.forEach((x, i) => draggable(stage, {
+        el: bodies[i].bob, name: `Bob ${i + 1}`, key: `theta${i + 1}0`,
+        grab: (at) => turnAround({ x, y: CEIL_Y }, shown[i], at),
+      }));
       return (p, f) => {
         const L = p.L, a = Math.min(p.a, L);
         const pxPerM = ROD_PX / L;
         const th = [f.theta1, f.theta2];
+        shown[0] = th[0];
+        shown[1] = th[1];
         const r = [bobRadius(p.m1), bobRadius(p.m2)];
         const att = PIVOTS.map((x, i) => pointOnRod(x, CEIL_Y, th[i], a * pxPerM));
         PIVOTS.forEach((x, i) => {

@@ -9,6 +9,7 @@ import type { SceneSpec } from '../../scene/scene-spec.ts';
 import { label, scaleBar } from '../../scene/parts.ts';
 import { pendulum, pointOnRod } from '../../scene/pendulum-part.ts';
 import { svgEl } from '../../dom/svg.ts';
+import { draggable, turnAround } from '../../scene/drag-handle.ts';
 import { lengthText, niceLength } from '../../scene/nice-length.ts';
 import type { pendulum as pendulumDemo } from './definition.ts';
 
@@ -47,8 +48,11 @@ export function pendulumScene(o: PendulumSceneOptions): SceneSpec<ParamsOfDemo<t
       svgEl('text', { x: 34, y: H - 33 }, lg).textContent = o.bodyText ?? 'full nonlinear model';
       svgEl('circle', { cx: 20, cy: H - 16, r: 7, fill: 'none', stroke: 'var(--faint)', 'stroke-width': 1.5, 'stroke-dasharray': '4 3' }, lg);
       svgEl('text', { x: 34, y: H - 11 }, lg).textContent = o.ghostText ?? 'small-angle model';
+      let shown = 0;
+      draggable(stage, { el: body.bob, name: 'Bob', key: 'theta0', grab: (at) => turnAround({ x: PX, y: PY }, shown, at) });
       return (p, f) => {
         const th = f[ch];
+        shown = th;
         const pose = { x: PX, y: PY, length: ROD_PX, radius: BOB_R };
         ghost.set({ ...pose, angle: f[ghostCh] });
         body.set({ ...pose, angle: th });

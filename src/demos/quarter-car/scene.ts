@@ -9,6 +9,7 @@ import type { Derived, DerivedValues } from '../../core/demo-model.ts';
 import type { Params } from '../../core/param.ts';
 import type { SceneSpec } from '../../scene/scene-spec.ts';
 import { block, dashpot, label, scaleBar, spring } from '../../scene/parts.ts';
+import { draggable } from '../../scene/drag-handle.ts';
 import { svgEl, setAttrs } from '../../dom/svg.ts';
 import { lengthText, niceLength } from '../../scene/nice-length.ts';
 import { roadHeights, roadMarks, roadPeak, roadView, type RoadView } from './road-drawing.ts';
@@ -88,6 +89,9 @@ export function quarterCarScene<P extends Params, D extends DerivedValues>(o: Qu
       const damp = dashpot(stage);
       const wheel = block(stage, WHEEL.w, WHEEL.h, 'wheel');
       const body = block(stage, BODY.w, BODY.h, 'body');
+      for (const [el, name] of [[body.el, 'body'], [wheel.el, 'wheel']] as const) {
+        draggable(stage, { el, name, why: `The ${name} starts at rest on the road (the road moves it): there is no start to drag.` });
+      }
       const contact = svgEl('circle', { class: 'qc-contact', r: 4 }, L);
       const names = { body: subLabel(L, 'qc-name'), wheel: subLabel(L, 'qc-name') };
       const kLabels = { ks: subLabel(L, 'qc-element'), cs: subLabel(L, 'qc-element'), kt: subLabel(L, 'qc-element') };
