@@ -1,0 +1,224 @@
+/**
+ * Generated over the registry (issue 18): the drawing is a control. On every demo with draggable bodies, in one
+ * page load: a mouse drag of each body sets its key to the value the drawing's own geometry gives (the scale
+ * bar for a block, the pivot for a bob), checked against `vibrationLab.state()`, the URL and the handle's ARIA
+ * value; the release plays from t = 0; arrow keys move it by one step (Shift: ten); a touch drag on a 390×844
+ * phone does the same and does not scroll the page; a locked key's body does not move. Demos that start from
+ * rest say so on their bodies. Over http; one drag from disk (file://) at the end.
+ */
+import type { Locator, Page } from '@playwright/test';
+import { test, expect, openDemo, settledQuery } from './fixtures.ts';
+import { demos } from '../../src/demos/registry.ts';
+import type { NumberParam } from '../../src/core/param.ts';
+
+/** The bodies each demo must offer, in drawing order: the key set, and the frame channel the body shows. */
+interface Body { key: string; channel: string; also?: Record<string, string | number> }
+const block = (key: string, channel: string): Body => ({ key, channel });
+const ANGLE_KEYS = new Set(['theta0', 'theta10', 'theta20']);
+const BODIES: Readonly<Record<string, Body[]>> = {
+  free: [block('x0', 'x')],
+  base: [block('x0', 'x')],
+  forced: [block('x0', 'x')],
+  friction: [block('x0', 'x')],
+  duffing: [block('x0', 'x')],
+  'two-dof': [block('x10', 'x1'), block('x20', 'x2')],
+  'three-dof': [block('x10', 'x1'), block('x20', 'x2'), block('x30', 'x3')],
+  // The default chain: 8 masses; mass j's drag starts "mass j displaced alone".
+  chain: Array.from({ length: 8 }, (_, i) => ({ key: 'amp', channel: `x${i + 1}`, also: { init: 'mass', j: i + 1 } })),
+  pendulum: [block('theta0', 'theta')],
+  'coupled-pendulums': [block('theta10', 'theta1'), block('theta20', 'theta2')],
+};
+/** Where a demo has many bodies of one kind (the chain's masses share one code path): the ends and one inside. */
+const DRAGGED: Readonly<Record<string, number[]>> = { chain: [0, 3, 7] };
+/** Demos whose bodies start from rest: they say so (a tooltip and the not-allowed cursor). */
+const AT_REST = new Set(['pulse', 'quarter-car', 'absorber']);
+
+type Pt = { x: number; y: number };
+
+async function centre(l: Locator): Promise<Pt> {
+  const b = (await l.boundingBox())!;
+  return { x: b.x + b.width / 2, y: b.y + b.height / 2 };
+}
+
+/** Metres per screen px of the drawing now, from its scale bar ("── 2 cm") and the SVG's screen transform. */
+function metresPerPx(page: Page): Promise<number> {
+  return page.evaluate(() => {
+    const svg = document.querySelector<SVGSVGElement>('#scene svg')!;
+    const bar = svg.querySelector('.part-scalebar')!;
+    const px = Number(/h(-?[\d.]+)/.exec(bar.querySelector('path')!.getAttribute('d')!)![1]);
+    const [num, unit] = bar.querySelector('text')!.textContent!.trim().split(/\s+/);
+    const m = Number(num) * ({ m: 1, cm: 0.01, mm: 1e-3, 'µm': 1e-6 } as Record<string, number>)[unit];
+    return m / px / svg.getScreenCTM()!.a;
+  });
+}
+
+/** The pivot of the bob's pendulum on screen: its rod's fixed end. */
+function pivotOf(bob: Locator): Promise<Pt> {
+  return bob.evaluate((el) => {
+    const rod = el.parentElement!.querySelector('.pendulum-rod')!;
+    const m = (el as SVGGraphicsElement).getScreenCTM()!;
+    const x = Number(rod.getAttribute('x1')), y = Number(rod.getAttribute('y1'));
+    return { x: m.a * x + m.c * y + m.e, y: m.b * x + m.d * y + m.f };
+  });
+}
+
+const wrap = (a: number): number => { const w = a - 2 * Math.PI * Math.round(a / (2 * Math.PI)); return w <= -Math.PI ? w + 2 * Math.PI : w; };
+const angle = (c: Pt, p: Pt): number => Math.atan2(p.x - c.x, p.y - c.y);
+
+/** Where to move the pointer from `from`, and the value the geometry says that sets. */
+async function plan(page: Page, handle: Locator, body: Body, from: Pt, start: number, dy: number): Promise<{ to: Pt; expected: number }> {
+  if (ANGLE_KEYS.has(body.key)) {
+    const c = await pivotOf(handle);
+    const r = Math.hypot(from.x - c.x, from.y - c.y), a0 = angle(c, from), turn = start > 1 ? -0.4 : 0.4;
+    const to = { x: c.x + r * Math.sin(a0 + turn), y: c.y + r * Math.cos(a0 + turn) };
+    return { to, expected: wrap(start + wrap(angle(c, to) - a0)) };
+  }
+  // Within the room a body has in its drawing (a chain mass moves about 14 px).
+  const dx = start > 0 ? -10 : 10;
+  return { to: { x: from.x + dx, y: from.y + dy }, expected: start + dx * (await metresPerPx(page)) };
+}
+
+async function state(page: Page): Promise<{ params: Record<string, number | string>; t: number; playing: boolean; frame: Record<string, number> }> {
+  return page.evaluate(() => window.vibrationLab!.state() as never);
+}
+
+/** Pause at t = 0, so each body shows its start. */
+async function atStart(page: Page): Promise<void> {
+  await page.evaluate(() => { window.vibrationLab!.setTime(0); });
+}
+
+/** The key and the keys set with it have their values in the handle, the URL and the page's state. */
+async function expectSet(page: Page, handle: Locator, body: Body, expected: number, step: number, what: string, url = true): Promise<number> {
+  const s = await state(page);
+  const v = s.params[body.key] as number;
+  expect(Math.abs(v - expected), `${what}: ${body.key} = ${v}, geometry says ${expected}`).toBeLessThanOrEqual(step / 2 + 1e-9 + Math.abs(expected) * 1e-3);
+  for (const [k, w] of Object.entries(body.also ?? {})) expect(s.params[k], `${what}: ${k}`).toBe(w);
+  if (url) expect(Number((await settledQuery(page)).get(body.key)), `${what}: URL`).toBe(v);
+  await expect(handle).toHaveAttribute('aria-valuenow', String(v));
+  return v;
+}
+
+/** A mouse drag; the release plays from t = 0, or with reduced motion stays there. */
+async function mouseDrag(page: Page, handle: Locator, body: Body, step: number, reduced = false): Promise<void> {
+  await atStart(page);
+  const from = await centre(handle);
+  const start = (await state(page)).frame[body.channel];
+  await page.mouse.move(from.x, from.y);
+  await page.mouse.down();
+  const { to, expected } = await plan(page, handle, body, from, start, 0);
+  await page.mouse.move(to.x, to.y, { steps: 3 });
+  await expect(page.locator('.drag-value')).toBeVisible();
+  await expect(page.locator('.drag-value')).toContainText('=');
+  await page.mouse.up();
+  await expect(page.locator('.drag-value')).toBeHidden();
+  await expectSet(page, handle, body, expected, step, `mouse drag of ${body.channel}`);
+  const s = await state(page);
+  expect(s.playing, 'the release plays from t = 0 (unless reduced motion)').toBe(!reduced);
+  if (reduced) expect(s.t).toBe(0);
+}
+
+async function keyMoves(page: Page, handle: Locator, body: Body, step: number): Promise<void> {
+  await atStart(page);
+  await handle.focus();
+  // The body's start value (a chain mass's x_j(0), not amp, until it is the mass displaced).
+  const v0 = Number(await handle.getAttribute('aria-valuenow'));
+  await page.keyboard.press('ArrowRight');
+  const v1 = await expectSet(page, handle, body, v0 + step, step * 1e-6, 'ArrowRight', false);
+  await page.keyboard.press('Shift+ArrowLeft');
+  await expectSet(page, handle, body, v1 - 10 * step, step * 1e-6, 'Shift+ArrowLeft');
+}
+
+/** A touch drag (CDP touch events: pointerType touch), the finger moving up as a page scroll would. */
+async function touchDrag(page: Page, handle: Locator, body: Body, step: number): Promise<void> {
+  await atStart(page);
+  await handle.scrollIntoViewIfNeeded();
+  const from = await centre(handle);
+  const start = (await state(page)).frame[body.channel];
+  const { to, expected } = await plan(page, handle, body, from, start, -60);
+  const scrolled = await page.evaluate(() => scrollY);
+  const cdp = await page.context().newCDPSession(page);
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x: from.x, y: from.y }] });
+  for (let i = 1; i <= 6; i++) {
+    const f = i / 6;
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x: from.x + (to.x - from.x) * f, y: from.y + (to.y - from.y) * f }] });
+  }
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+  await cdp.detach();
+  await expectSet(page, handle, body, expected, step, 'touch drag');
+  expect(await page.evaluate(() => scrollY), 'the page did not scroll').toBe(scrolled);
+}
+
+/** A locked key's body says so and moves neither by pointer nor by keys. */
+async function lockedStays(page: Page, handle: Locator, body: Body): Promise<void> {
+  await atStart(page);
+  const before = (await state(page)).params[body.key];
+  await expect(handle).toHaveAttribute('aria-disabled', 'true');
+  expect(await handle.evaluate((el) => el.querySelector('title')?.textContent ?? '')).toContain('fixed');
+  expect(await handle.evaluate((el) => getComputedStyle(el).cursor)).toBe('not-allowed');
+  const from = await centre(handle);
+  await page.mouse.move(from.x, from.y);
+  await page.mouse.down();
+  await page.mouse.move(from.x + 30, from.y + 20, { steps: 3 });
+  await page.mouse.up();
+  await handle.focus();
+  await page.keyboard.press('ArrowRight');
+  expect((await state(page)).params[body.key]).toBe(before);
+}
+
+test.use({ hasTouch: true });
+
+test.beforeEach(({ baseURL }, info) => {
+  const disk = baseURL?.startsWith('file:') ?? false;
+  test.skip(disk !== info.title.startsWith('from disk'), 'the generated drags run over http, one from disk');
+});
+
+for (const model of demos) {
+  const bodies = BODIES[model.id];
+  // Several bodies with keys of their own: the last one's key is locked for the whole load (free checks a lone body).
+  const lockLast = !!bodies && bodies.length > 1 && !bodies.at(-1)!.also;
+  const title = !bodies ? (AT_REST.has(model.id) ? 'its bodies say they start from rest' : 'nothing to drag')
+    : `drag, keys and touch set the start${lockLast ? '; a locked body stays' : ''}`;
+  test(`${model.id}: ${title}`, async ({ page, log }) => {
+    void log;
+    const handles = page.locator('#scene [role="slider"]').filter({ visible: true });
+    if (!bodies) {
+      await openDemo(page, model.id);
+      await expect(handles).toHaveCount(0);
+      const still = page.locator('#scene .drag-none');
+      if (!AT_REST.has(model.id)) return expect(still).toHaveCount(0);
+      expect(await still.count()).toBeGreaterThan(0);
+      for (const el of await still.all()) {
+        expect(await el.evaluate((e) => e.querySelector('title')?.textContent ?? '')).toContain('rest');
+        expect(await el.evaluate((e) => getComputedStyle(e).cursor)).toBe('not-allowed');
+      }
+      return;
+    }
+    await openDemo(page, model.id, `t=0${lockLast ? `&lock=${bodies.at(-1)!.key}` : ''}`);
+    await expect(handles).toHaveCount(bodies.length);
+    const free = lockLast ? bodies.slice(0, -1) : bodies;
+    for (const [i, body] of bodies.entries()) await expect(handles.nth(i)).toHaveAttribute('data-key', body.key);
+    // Every body by mouse (the first release plays, then reduced motion keeps t = 0), the first by keys.
+    const stepOf = (b: Body): number => (model.params.find((p) => p.key === b.key) as NumberParam).step ?? 1;
+    for (const [n, i] of (DRAGGED[model.id] ?? free.map((_, k) => k)).entries()) {
+      await mouseDrag(page, handles.nth(i), free[i], stepOf(free[i]), n > 0);
+      if (n === 0) await page.emulateMedia({ reducedMotion: 'reduce' });
+    }
+    await keyMoves(page, handles.first(), free[0], stepOf(free[0]));
+    if (lockLast) await lockedStays(page, handles.last(), bodies.at(-1)!);
+    await page.setViewportSize({ width: 390, height: 844 });
+    await touchDrag(page, handles.first(), free[0], stepOf(free[0]));
+  });
+}
+
+test('free: a locked x0 says so and does not move', async ({ page, log }) => {
+  void log;
+  await openDemo(page, 'free', 't=0&x0=0.03&lock=x0');
+  await lockedStays(page, page.locator('#scene [role="slider"]'), block('x0', 'x'));
+});
+
+test('from disk: dragging the block sets x0', async ({ page, log }) => {
+  void log;
+  await openDemo(page, 'free');
+  const h = page.locator('#scene [role="slider"]');
+  await mouseDrag(page, h, block('x0', 'x'), 0.001);
+});
