@@ -18,6 +18,8 @@ export interface PlotView {
   readonly root: HTMLElement;
   update(data: PlotData): void;
   cursor(frame: Frame): void;
+  /** A time plot: the time (s) under a screen x (clientX), inside the plotted run; null off its time axis. */
+  timeAt?(clientX: number): number | null;
   /** Rows for the plot's data-table view and CSV/SVG export: a header and numbers. */
   table(): { header: string[]; rows: number[][] };
 }

@@ -13,6 +13,7 @@ const TAG_GAP = 16;
 export function timePlot(container: HTMLElement, spec: TimePlotSpec): PlotView {
   const f = createPlotFrame(container, spec.title, { label: 'Time', unit: 's' }, spec.y);
   f.root.dataset.plot = spec.id;
+  f.svg.classList.add('time-scrub');
   const refs = svgEl('g', { class: 'ref-lines' }, f.marks);
   const paths = spec.series.map((_, i) => {
     const st = seriesStyle(i);
@@ -75,6 +76,15 @@ export function timePlot(container: HTMLElement, spec: TimePlotSpec): PlotView {
           setAttrs(tags[i], { x: right ? x - 8 : x + 8, y: y + 4, 'text-anchor': right ? 'end' : 'start' });
         }
       }
+    },
+    timeAt(clientX) {
+      const m = f.svg.getScreenCTM();
+      if (!m || !last) return null;
+      const [a, b] = f.x.range();
+      const x = (clientX - m.e) / m.a;
+      if (!(x >= a - 8 && x <= b + 8)) return null;
+      const t = f.x.invert(Math.min(Math.max(x, a), b));
+      return Number.isFinite(t) ? Math.min(Math.max(t, last.traj.t0), last.traj.tEnd) : null;
     },
     table() {
       const header = ['t [s]', ...spec.series.map((s) => `${s.channel}${spec.y.unit ? ` [${spec.y.unit}]` : ''}`)];

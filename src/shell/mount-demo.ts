@@ -35,6 +35,7 @@ import { createFrameScheduler } from './frame-scheduler.ts';
 import { recompute, redrawPlots, showFrame, type BoundViews, type Solved } from './view-bindings.ts';
 import { reportedFrame, type DemoHandle } from './demo-handle.ts';
 import { installDragHandles } from './drag-handles.ts';
+import { installPlotScrub } from './plot-scrub.ts';
 
 export type { DemoHandle } from './demo-handle.ts';
 
@@ -170,6 +171,7 @@ export function mountDemo(view: AnyView): DemoHandle {
     },
   });
   store.subscribe((_, changed) => { if (changed.has('params')) refreshHandles(); });
+  installPlotScrub(plots, (nt) => { clock.pause(); showTime(nt); });
   if (parsed.state.t !== null && parsed.state.t > solved.traj.tReached) {
     notices.set('url', [...parsed.notices, msg.timeClamped(parsed.state.t, solved.traj.tReached)]);
   }

@@ -222,3 +222,37 @@ test('from disk: dragging the block sets x0', async ({ page, log }) => {
   const h = page.locator('#scene [role="slider"]');
   await mouseDrag(page, h, block('x0', 'x'), 0.001);
 });
+
+test('free: a horizontal drag along the x(t) plot scrubs t, and the cursor follows the pointer', async ({ page, log }) => {
+  void log;
+  await openDemo(page, 'free');
+  const box = (await page.locator('[data-plot="x"] svg').first().boundingBox())!;
+  const y = box.y + box.height / 2, x1 = box.x + box.width * 0.7;
+  await page.mouse.move(box.x + box.width * 0.3, y);
+  await page.mouse.down();
+  await page.mouse.move(x1, y, { steps: 3 });
+  await page.mouse.up();
+  const s = await state(page);
+  expect(s.playing).toBe(false);
+  expect(s.t).toBeGreaterThan(0);
+  const cursor = await page.locator('[data-plot="x"] .cursor-line').evaluate((el) => { const r = el.getBoundingClientRect(); return r.x + r.width / 2; });
+  expect(Math.abs(cursor - x1)).toBeLessThan(1.5);
+  expect(Math.abs(Number((await settledQuery(page)).get('t')) - s.t)).toBeLessThan(0.01);
+  // On a phone a horizontal touch drag scrubs, and a vertical one still scrolls the page.
+  await page.setViewportSize({ width: 390, height: 844 });
+  const plot = page.locator('[data-plot="x"] svg').first();
+  await plot.scrollIntoViewIfNeeded();
+  const b = (await plot.boundingBox())!;
+  const cdp = await page.context().newCDPSession(page);
+  const swipe = async (from: Pt, to: Pt): Promise<void> => {
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [from] });
+    for (let i = 1; i <= 6; i++) await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x: from.x + ((to.x - from.x) * i) / 6, y: from.y + ((to.y - from.y) * i) / 6 }] });
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+  };
+  const t0 = (await state(page)).t, mid = b.y + b.height / 2;
+  await swipe({ x: b.x + b.width * 0.6, y: mid }, { x: b.x + b.width * 0.3, y: mid });
+  expect((await state(page)).t).toBeLessThan(t0);
+  const top = await page.evaluate(() => scrollY);
+  await swipe({ x: b.x + b.width * 0.5, y: mid + 20 }, { x: b.x + b.width * 0.5, y: mid - 80 });
+  await expect.poll(() => page.evaluate(() => scrollY)).toBeGreaterThan(top);
+});
