@@ -8,29 +8,10 @@
  * (`scaleHold`) until the release: the body stays under the pointer while the drawing would otherwise rescale
  * to the new motion after every change.
  */
-import type { Params } from '../core/param.ts';
+import type { DragHandle, Point } from '../dom/draggable.ts';
 import type { Stage } from './stage.ts';
 
-export interface Point { x: number; y: number }
-
-export interface DragHandle {
-  /** The body the pointer grabs. */
-  el: SVGGraphicsElement;
-  /** What it is, for its accessible name: "Block", "Bob of pendulum 1". */
-  name: string;
-  /** The number key it sets; absent when the body has no initial-condition key (then `why` says so). */
-  key?: string;
-  /** Keys set together with it, e.g. the chain's { init: 'mass', j: 4 }. */
-  also?: Params;
-  /** The body's start value now, where it is not simply the key's (a chain mass's x_j(0) under a pluck). */
-  value?(p: Params): number;
-  /** At the grab (`at`): the key's value as a function of the pointer, at the drawing's current scale. */
-  grab?(at: Point): (pt: Point) => number;
-  /** The drag is over: the drawing may rescale. */
-  release?(): void;
-  /** The tooltip of a body with no key: why it cannot be dragged. */
-  why?: string;
-}
+export type { DragHandle, Point } from '../dom/draggable.ts';
 
 /** Declare a draggable body of the scene (the shell wires it after the scene is built). */
 export function draggable(stage: Stage, h: DragHandle): void {
