@@ -69,9 +69,12 @@ function valueTip(): Tip {
   };
 }
 
+let tip: Tip | null = null;
+
 export function installDragHandles(svg: SVGSVGElement, handles: readonly DragHandle[], descs: readonly ParamDesc[], host: DragHost): () => void {
-  const tip = valueTip();
-  const refreshers = handles.map((h) => wire(svg, h, descs.find((d): d is NumberParam => d.kind === 'number' && d.key === h.key), host, tip));
+  tip ??= valueTip();
+  const shownTip = tip;
+  const refreshers = handles.map((h) => wire(svg, h, descs.find((d): d is NumberParam => d.kind === 'number' && d.key === h.key), host, shownTip));
   if (handles.some((h) => h.key)) svg.setAttribute('role', 'group');
   const refresh = (): void => { for (const r of refreshers) r(); };
   refresh();
@@ -106,7 +109,11 @@ function wire(svg: SVGSVGElement, h: DragHandle, d: NumberParam | undefined, hos
   const title = titleOf(el);
   const b: Body = {
     h, d, sym, host,
-    locked: () => host.locked().includes(d.key),
+    // Locked: its key, or a key set with it that would change (the chain's init or j).
+    locked: () => {
+      const locks = host.locked(), p = host.params();
+      return locks.includes(d.key) || Object.entries(h.also ?? {}).some(([k, v]) => locks.includes(k) && p[k] !== v);
+    },
     current: () => { const p = host.params(); return h.value ? h.value(p) : Number(p[d.key]); },
     put: (v) => host.set({ ...h.also, [d.key]: v }),
   };
