@@ -6,9 +6,10 @@ import { createPlotFrame, extent } from './plot-frame.ts';
 import { linePath } from './line-path.ts';
 import { labelPlacer } from './label-place.ts';
 import { FAINT, seriesStyle, type SeriesStyle } from './series-style.ts';
-import { svgEl } from '../dom/svg.ts';
+import { setAttrs, svgEl } from '../dom/svg.ts';
 import type { Curve, CurvePlotSpec } from './plot-types.ts';
 import type { PlotData, PlotView } from './plot-view.ts';
+import type { DragHandle } from '../dom/draggable.ts';
 import { unitView, SI_UNITS } from '../core/display-units.ts';
 
 /** The guide labels' row at the top of a plot, px. */
@@ -33,15 +34,31 @@ export function curvePlot(container: HTMLElement, spec: CurvePlotSpec): PlotView
   const curvesG = svgEl('g', { class: 'curves' }, f.marks);
   const markersG = svgEl('g', { class: 'markers' }, f.overlay);
   let curves: Curve[] = [];
+  const drag = spec.markerDrag;
+  // The dragged marker's knob: one element that stays (the markers are redrawn on every change), on top of them.
+  const knob = drag ? svgEl('circle', { class: 'marker-knob drag-handle', r: 10 }, f.overlay) : null;
+  let params: PlotData['params'] = {};
+  let fx = 1;
+  const handles: DragHandle[] = drag && knob ? [{
+    el: knob, name: drag.name, key: drag.key, also: drag.also,
+    // The value under the pointer on the axis as drawn now, keeping the grab's offset from the marker.
+    grab: (at) => {
+      const off = at.x - Number(knob.getAttribute('cx'));
+      return (pt) => { const x = f.x.invert(pt.x - off) / fx; return drag.fromX ? drag.fromX(x, params) : x; };
+    },
+  }] : [];
   return {
     id: spec.id,
     root: f.root,
+    handles,
     update(data: PlotData) {
       curves = spec.curves(data.params, data.derived);
       const markers = spec.markers?.(data.params, data.derived) ?? [];
       const logX = spec.x.scale === 'log', logY = spec.y.scale === 'log';
       const ux = unitView('', spec.x.unit, data.units ?? SI_UNITS), uy = unitView('', spec.y.unit, data.units ?? SI_UNITS);
-      const fx = ux.factor, fy = uy.factor;
+      fx = ux.factor;
+      params = data.params;
+      const fy = uy.factor;
       const xd0 = spec.xDomain?.(data.params);
       const yd0 = spec.yDomain?.(data.params);
       const xd: [number, number] = xd0 ? [xd0[0] * fx, xd0[1] * fx] : extent(curves.flatMap((c) => Array.from(c.x, (v) => v * fx)), 0, logX);
@@ -89,6 +106,12 @@ export function curvePlot(container: HTMLElement, spec: CurvePlotSpec): PlotView
         }
       }
       markersG.dataset.count = String(markers.length);
+      if (knob) {
+        const m = markers[0], x = m ? f.x(m.x * fx) : NaN, y = m ? f.y(m.y * fy) : NaN;
+        const on = Number.isFinite(x) && Number.isFinite(y);
+        knob.style.display = on ? '' : 'none';
+        if (on) setAttrs(knob, { cx: x, cy: y });
+      }
     },
     cursor() {},
     table() {

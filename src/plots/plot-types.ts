@@ -60,6 +60,11 @@ export interface CurvePlotSpec<P extends Params = Params, D extends DerivedValue
   yLabel?: (p: P) => string;
   curves: (p: P, d: Derived<D>) => Curve[];
   markers?: (p: P, d: Derived<D>) => Marker[];
+  /**
+   * The first marker can be dragged along the x axis to set `key` (its x is the key's value, or gives it by
+   * `fromX`), with `also` set together; the shell wires it like a scene's body (src/shell/drag-handles.ts).
+   */
+  markerDrag?: { key: string; name: string; also?: Params; fromX?: (x: number, p: P) => number };
   /** Vertical guide lines (e.g. natural frequencies). */
   guides?: (p: P, d: Derived<D>) => { x: number; label: string }[];
   xDomain?: (p: P) => [number, number];

@@ -4,6 +4,7 @@ import type { Derived } from '../core/demo-model.ts';
 import type { Frame, Trajectory } from '../core/trajectory.ts';
 import type { Sampled } from './sampled.ts';
 import type { DisplayUnits } from '../core/display-units.ts';
+import type { DragHandle } from '../dom/draggable.ts';
 
 export interface PlotData {
   params: Params;
@@ -18,6 +19,8 @@ export interface PlotView {
   readonly root: HTMLElement;
   update(data: PlotData): void;
   cursor(frame: Frame): void;
+  /** Draggable markers (a curve plot's markerDrag), for the shell to wire. */
+  handles?: DragHandle[];
   /** A time plot: the time (s) under a screen x (clientX), inside the plotted run; null off its time axis. */
   timeAt?(clientX: number): number | null;
   /** Rows for the plot's data-table view and CSV/SVG export: a header and numbers. */

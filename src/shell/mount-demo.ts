@@ -34,7 +34,7 @@ import { createStore } from './store.ts';
 import { createFrameScheduler } from './frame-scheduler.ts';
 import { recompute, redrawPlots, showFrame, type BoundViews, type Solved } from './view-bindings.ts';
 import { reportedFrame, type DemoHandle } from './demo-handle.ts';
-import { installDragHandles } from './drag-handles.ts';
+import { installDragHandles, type DragHost } from './drag-handles.ts';
 import { installPlotScrub } from './plot-scrub.ts';
 
 export type { DemoHandle } from './demo-handle.ts';
@@ -157,8 +157,8 @@ export function mountDemo(view: AnyView): DemoHandle {
   }
 
   let solved: Solved = recompute(model, views, params(), store.get().time);
-  // Dragging a body sets its key like a slider (the scheduler), showing the start (t = 0) while it moves.
-  const refreshHandles = installDragHandles(stage.svg, stage.handles, model.params, {
+  // Dragging a body or a plot's marker sets its key like a slider (the scheduler), showing t = 0 while it moves.
+  const dragHost: DragHost = {
     params, locked: () => store.get().lock, units: () => units,
     pause: () => { const was = clock.playing(); clock.pause(); showClock(); return was; },
     set: (patch) => { if (solved.t !== 0) showTime(0); request(patch); },
@@ -169,7 +169,12 @@ export function mountDemo(view: AnyView): DemoHandle {
       showClock();
       writeState();
     },
+  };
+  const refreshers = [stage, ...plots].map((v) => {
+    const svg = 'svg' in v ? v.svg : v.root.querySelector('svg');
+    return svg && v.handles?.length ? installDragHandles(svg, v.handles, model.params, dragHost) : () => {};
   });
+  const refreshHandles = (): void => { for (const r of refreshers) r(); };
   store.subscribe((_, changed) => { if (changed.has('params')) refreshHandles(); });
   installPlotScrub(plots, (nt) => { clock.pause(); showTime(nt); });
   if (parsed.state.t !== null && parsed.state.t > solved.traj.tReached) {

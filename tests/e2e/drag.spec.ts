@@ -256,3 +256,33 @@ test('free: a horizontal drag along the x(t) plot scrubs t, and the cursor follo
   await swipe({ x: b.x + b.width * 0.5, y: mid + 20 }, { x: b.x + b.width * 0.5, y: mid - 80 });
   await expect.poll(() => page.evaluate(() => scrollY)).toBeGreaterThan(top);
 });
+
+// The markers of the curve plots that set a key: dragged along the x axis, the marker follows the pointer.
+const MARKERS: readonly { id: string; plot: string; key: string; also?: Record<string, number> }[] = [
+  { id: 'base', plot: 'tr', key: 'r' }, { id: 'forced', plot: 'M', key: 'r' }, { id: 'pendulum', plot: 'period', key: 'theta0', also: { omega0: 0 } },
+];
+for (const m of MARKERS) {
+  test(`${m.id}: dragging the ${m.plot} plot's marker sets ${m.key}`, async ({ page, log }) => {
+    void log;
+    await openDemo(page, m.id, 't=0&omega0=0.5');
+    await page.emulateMedia({ reducedMotion: 'reduce' });
+    const knob = page.locator(`[data-plot="${m.plot}"] .marker-knob`);
+    await knob.scrollIntoViewIfNeeded();
+    const before = (await state(page)).params[m.key] as number;
+    const from = await centre(knob);
+    await page.mouse.move(from.x, from.y);
+    await page.mouse.down();
+    await page.mouse.move(from.x + 30, from.y + 10, { steps: 3 });
+    await page.mouse.up();
+    const s = await state(page);
+    expect(s.params[m.key] as number).toBeGreaterThan(before);
+    for (const [k, v] of Object.entries(m.also ?? {})) expect(s.params[k]).toBe(v);
+    expect(Number((await settledQuery(page)).get(m.key))).toBe(s.params[m.key]);
+    await expect(knob).toHaveAttribute('aria-valuenow', String(s.params[m.key]));
+    // Redrawn at the new value: the marker is where the pointer let go (within a step on the axis).
+    expect(Math.abs((await centre(knob)).x - (from.x + 30))).toBeLessThan(4);
+    await knob.focus();
+    await page.keyboard.press('ArrowLeft');
+    expect((await state(page)).params[m.key]).toBeLessThan(s.params[m.key] as number);
+  });
+}

@@ -59,6 +59,7 @@ export const baseView = defineView({
         return tr !== null ? [{ x: p.r, y: tr, label: `TR = ${formatValue(tr, 3)}` }] : [];
       },
       guides: () => [{ x: Math.SQRT2, label: '√2' }],
+      markerDrag: { key: 'r', name: 'Marker' },
       xDomain: (p) => rRange(p.r),
       // Log axis from strong isolation to a sharp resonance; widened to keep the marker in view.
       yDomain: (p) => {
@@ -75,6 +76,7 @@ export const baseView = defineView({
         return ph !== null ? [{ x: p.r, y: ph }] : [];
       },
       guides: () => [{ x: 1, label: 'r = 1' }],
+      markerDrag: { key: 'r', name: 'Marker' },
       xDomain: (p) => rRange(p.r),
       yDomain: () => [0, Math.PI],
     },

@@ -41,12 +41,14 @@ export const forcedView = defineView<P, D>({
       x: R_AXIS, y: { label: 'M', unit: '' },
       curves: (p) => magnificationCurvesOn(rRange(p.r)[1], p.zeta, p.r, p.excitation),
       markers: (p) => magnificationMarkers(p.r, p.zeta, p.excitation, magnificationTop(p.r, p.zeta, p.excitation)),
+      markerDrag: { key: 'r', name: 'Marker' },
       xDomain: (p) => rRange(p.r),
       yDomain: (p) => [0, magnificationTop(p.r, p.zeta, p.excitation)],
     },
     {
       kind: 'curve', id: 'phase', title: 'Phase lag of x behind F',
       x: R_AXIS, y: { label: 'φ', unit: 'rad' },
+      markerDrag: { key: 'r', name: 'Marker' },
       curves: (p) => phaseCurves(rRange(p.r)[1], p.zeta, p.r),
       markers: (p, d) => {
         const out: Marker[] = [{ x: 1, y: Math.PI / 2, label: 'r = 1: 90° for every ζ' }];

@@ -37,6 +37,8 @@ export const pendulumView = defineView({
         if (d.values.motion !== 'libration' || th === null || T === null) return [];
         return [{ x: th, y: T / T0, label: `T/T₀ = ${formatValue(T / T0, 3)}` }];
       },
+      // Dragging the marker sets a release from rest at that amplitude.
+      markerDrag: { key: 'theta0', name: 'Amplitude marker', also: { omega0: 0 } },
       xDomain: () => [0, Math.PI],
       yDomain: periodYDomain,
     },
