@@ -233,7 +233,8 @@ test('the caption stays clear of the body box wherever the body moves (Ω = 6, a
       let gap = Infinity;
       for (let i = 0; i <= 200; i++) {
         h.setTime((end * i) / 200);
-        const box = [...document.querySelectorAll('.scene .part-block')].find((g) => g.textContent === 'body')!;
+        // By its label (the block also holds its tooltip, a <title>, saying it starts from rest).
+        const box = [...document.querySelectorAll('.scene .part-block')].find((g) => g.querySelector('.part-label')?.textContent === 'body')!;
         const body = box.querySelector('rect')!.getBoundingClientRect();
         for (const c of document.querySelectorAll('.scene .qc-caption, .scene .qc-liftoff')) {
           if (!(c.textContent ?? '').trim()) continue;
