@@ -4,40 +4,13 @@
  */
 import { test, expect, afterFrames, openDemo, settle } from './fixtures.ts';
 import { demoPages } from './demo-pages.ts';
-import AxeBuilder from '@axe-core/playwright';
+import { axeViolations, CONTRAST } from './axe.ts';
+import { faintGlyphs } from './glyph-contrast.ts';
 import type { Page } from '@playwright/test';
-
-const TAGS = ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa', 'wcag22aa'];
 
 // Accessibility does not depend on how the page was reached: run these over http only (the functional specs run
 // both ways), which keeps CI within its time.
 test.beforeEach(({ baseURL }) => { test.skip(!baseURL?.startsWith('http'), 'accessibility checks run over http'); });
-
-/**
- * KaTeX's glyph boxes are three quarters of a demo page's elements (2 700 of 3 600) and most of axe's time;
- * each takes the colour of its equation (no formula of ours sets one). So axe checks every other element, and
- * the glyphs of one equation per run, in full: the same rules over the same colours, at a third of the cost.
- */
-const GLYPHS = '.katex-html';
-const SAMPLE = '.equations .eq:first-child .katex-html';
-
-/** axe on the page (or only `scope`); `rules` narrows it to the rules a change can affect (e.g. a theme: contrast). */
-async function axe(page: Page, what: string, scope?: string | string[], rules?: string[]): Promise<void> {
-  const builder = (): AxeBuilder => {
-    // axe.run in the page itself (the library's "legacy" mode): its default runs each check in parts and joins
-    // them in a new blank page, a page load per run that costs more than the check. Our pages have no frames,
-    // which is all the default mode adds.
-    const b = new AxeBuilder({ page }).setLegacyMode(true);
-    return rules ? b.withRules(rules) : b.withTags(TAGS);
-  };
-  let all = builder().exclude(GLYPHS);
-  for (const s of typeof scope === 'string' ? [scope] : scope ?? []) all = all.include(s);
-  const found = (await all.analyze()).violations;
-  if (!scope && (await page.locator(SAMPLE).count()) > 0) found.push(...(await builder().include(SAMPLE).analyze()).violations);
-  const v = found
-    .map((x) => `${what}: ${x.id} (${x.impact}) ${x.nodes.slice(0, 3).map((n) => n.target.join(' ')).join(' | ')}`);
-  expect(v).toEqual([]);
-}
 
 async function setTheme(page: Page, theme: string): Promise<void> {
   await page.evaluate((t) => { if (t === 'auto') delete document.documentElement.dataset.theme; else document.documentElement.dataset.theme = t; }, theme);
@@ -46,11 +19,28 @@ async function setTheme(page: Page, theme: string): Promise<void> {
 test('gallery: axe in every theme', async ({ page, log }) => {
   void log;
   await page.goto('index.html');
-  await axe(page, 'gallery light');
+  const v = await axeViolations(page, 'gallery light');
   for (const theme of ['dark', 'projector']) {
     await setTheme(page, theme);
-    await axe(page, `gallery ${theme}`, undefined, ['color-contrast', 'link-in-text-block']);
+    v.push(...(await axeViolations(page, `gallery ${theme}`, { rules: CONTRAST })));
   }
+  expect(v).toEqual([]);
+});
+
+test('the checks as run here find violations: a nameless button, faint text, faint glyphs', async ({ page, log }) => {
+  void log;
+  await openDemo(page, 'free');
+  expect([...(await axeViolations(page, 'clean')), ...(await faintGlyphs(page, 'clean'))]).toEqual([]);
+  await page.evaluate(() => {
+    document.querySelector('.transport')!.append(document.createElement('button'));
+    (document.querySelector('#eq-h') as HTMLElement).style.color = '#eeeeee';
+    (document.querySelectorAll('.equations .eq .katex-html')[1] as HTMLElement).style.color = '#dddddd';
+  });
+  const v = await axeViolations(page, 'broken');
+  expect(v.some((x) => x.includes('button-name'))).toBe(true);
+  expect(v.some((x) => x.includes('color-contrast') && x.includes('#eq-h'))).toBe(true);
+  expect(await axeViolations(page, 'transport', { include: ['.transport'], rules: ['button-name'] })).toHaveLength(1);
+  expect(await faintGlyphs(page, 'broken')).toEqual([expect.stringMatching(/^broken: faint glyphs, Equation 2: 1\.\d\d:1$/)]);
 });
 
 for (const id of demoPages) {
@@ -58,25 +48,26 @@ for (const id of demoPages) {
     void log;
     test.setTimeout(120_000); // three axe runs over the page, four over parts of it
     await openDemo(page, id, 't=0.4');
-    await axe(page, `${id} light paused`);
+    // The About panel and the data table are part of the page: open, they are in every whole-page run.
+    await page.locator('#about summary').click();
+    await page.locator('.data-table summary').first().click();
+    const v = [...(await axeViolations(page, `${id} light paused`)), ...(await faintGlyphs(page, `${id} light`))];
     // A theme changes colours only: the contrast rules over the whole page in the other themes.
     for (const theme of ['dark', 'projector']) {
       await setTheme(page, theme);
-      await axe(page, `${id} ${theme} paused`, undefined, ['color-contrast', 'link-in-text-block']);
+      v.push(...(await axeViolations(page, `${id} ${theme} paused`, { rules: CONTRAST })), ...(await faintGlyphs(page, `${id} ${theme}`)));
     }
     await setTheme(page, 'light');
     // Playing changes the transport (the play button's name and state) and the numbers: axe on the transport.
     await page.locator('[data-action="play"]').click();
-    await axe(page, `${id} playing`, '.transport');
+    v.push(...(await axeViolations(page, `${id} playing`, { include: ['.transport'] })));
     await page.locator('[data-action="play"]').click();
     for (const dlg of ['embed', 'export', 'display']) {
       await page.locator(`[data-action="${dlg}"]`).click();
-      await axe(page, `${id} ${dlg} dialog`, 'dialog[open]');
+      v.push(...(await axeViolations(page, `${id} ${dlg} dialog`, { include: ['dialog[open]'] })));
       await page.keyboard.press('Escape');
     }
-    await page.locator('#about summary').click();
-    await page.locator('.data-table summary').first().click();
-    await axe(page, `${id} about and data table open`, ['#about', '.data-table[open]']);
+    expect(v).toEqual([]);
   });
 
   test(`${id}: keyboard only — set a value, play, pause, reset, export`, async ({ page, log }) => {

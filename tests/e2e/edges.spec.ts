@@ -67,9 +67,9 @@ async function mounted(page: Page, url: string): Promise<void> {
 /** Sets p alone on top of the defaults, then looks at t = 0 and the end of the run. */
 async function tryParams(page: Page, base: Params, p: Params): Promise<string[]> {
   await page.evaluate(([b, q]) => {
+    // One call with the whole set (the defaults, and this key at its edge): one solve, not two.
     const h = window.vibrationLab!;
-    h.setParams(b);
-    h.setParams(q);
+    h.setParams({ ...b, ...q });
     h.setTime(0);
   }, [base, p] as const);
   const atStart = await faults(page);

@@ -1,5 +1,6 @@
 /**
- * Generated for every demo page: a short seeded fuzz run, hostile links, hostile postMessage payloads, and a
+ * Generated for every demo page: hostile links, then a short seeded fuzz run from there (one page load), hostile
+ * postMessage payloads, and a
  * bounded solve that ends with a notice and leaves the page responsive. VL_FUZZ_ACTIONS sets the number of fuzz
  * actions per page (default 16 in `npm test`; `npm run test:fuzz` runs 300 per page): a fixed count, not a time
  * window, so a failure replays exactly from its printed seed on any machine.
@@ -19,21 +20,11 @@ const HOSTILE = [
 ];
 
 for (const [i, id] of demoPages.entries()) {
-  test(`${id}: fuzz (seed ${BASE_SEED + i}) — no errors, no NaN on screen, heap bounded`, async ({ page, log, baseURL }) => {
+  // One page load per demo: the hostile link first, then the fuzzer from the state it left.
+  test(`${id}: hostile links get notices and a valid state, nothing is inserted as HTML; then fuzz (seed ${BASE_SEED + i}) — no errors, no NaN on screen, heap bounded`, async ({ page, log, baseURL }) => {
     void log;
     test.skip(!baseURL?.startsWith('http'), 'the fuzzer runs over http (the same page code as from disk)');
-    test.setTimeout(60_000 + FUZZ_ACTIONS * 2_000);
-    await page.goto(`${id}.html?t=0.3`);
-    await page.waitForFunction(() => window.vibrationLab !== undefined);
-    const r = await fuzz(page, BASE_SEED + i, FUZZ_ACTIONS);
-    expect(r.actions, `seed ${BASE_SEED + i}`).toBe(FUZZ_ACTIONS);
-    expect(r.badText, `seed ${BASE_SEED + i}`).toEqual([]);
-    // Heap after the run ≤ 1.2 × after warm-up (+1 MB slack for JIT and caches on short runs).
-    expect(r.heapEnd, `seed ${BASE_SEED + i}: heap ${r.heapWarm} → ${r.heapEnd}`).toBeLessThanOrEqual(r.heapWarm * 1.2 + 1e6);
-  });
-
-  test(`${id}: hostile links get notices and a valid state; nothing is inserted as HTML`, async ({ page, log }) => {
-    void log;
+    test.setTimeout(90_000 + FUZZ_ACTIONS * 2_000);
     await page.addInitScript(() => { (window as unknown as { alerted: boolean }).alerted = false; window.alert = () => { (window as unknown as { alerted: boolean }).alerted = true; }; });
     await page.goto(`${id}.html?${HOSTILE.join('&')}`);
     await page.waitForFunction(() => window.vibrationLab !== undefined);
@@ -46,6 +37,12 @@ for (const [i, id] of demoPages.entries()) {
     const s = await page.evaluate(() => window.vibrationLab!.state());
     for (const v of Object.values(s.params)) expect(typeof v === 'string' || Number.isFinite(v)).toBe(true);
     expect(Number.isFinite(s.t)).toBe(true);
+
+    const r = await fuzz(page, BASE_SEED + i, FUZZ_ACTIONS);
+    expect(r.actions, `seed ${BASE_SEED + i}`).toBe(FUZZ_ACTIONS);
+    expect(r.badText, `seed ${BASE_SEED + i}`).toEqual([]);
+    // Heap after the run ≤ 1.2 × after warm-up (+1 MB slack for JIT and caches on short runs).
+    expect(r.heapEnd, `seed ${BASE_SEED + i}: heap ${r.heapWarm} → ${r.heapEnd}`).toBeLessThanOrEqual(r.heapWarm * 1.2 + 1e6);
   });
 }
 
