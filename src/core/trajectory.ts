@@ -30,6 +30,12 @@ export interface Trajectory {
   /** false, or a plain-language reason the solve stopped early. */
   readonly truncated: false | string;
   readonly channels: readonly string[];
+  /**
+   * Channels that do not exist for these parameters (a closed-form part whose amplitude is beyond the largest
+   * double): NaN at every t, printed null in JSON and left empty in CSV, drawn nowhere, and named in a note of
+   * derive(). Every other channel is finite on [t0, tReached].
+   */
+  readonly absent?: readonly string[];
   readonly stats?: SolveStats;
   /** Every channel at t (t clamped to [t0, tReached]). */
   at(t: number): Frame;

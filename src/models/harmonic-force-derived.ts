@@ -12,6 +12,7 @@ import {
   forcedNaturalFrequency, forcingFrequency, forceTransmissibility, magnification, phaseLag, steadyAmplitude, transmittedForce,
   type ForcedParams,
 } from './harmonic-force.ts';
+import { steadyPartExists } from './harmonic-force-steady.ts';
 
 // Type aliases, not interfaces, so that they stay assignable to index-signature records such as DerivedValues.
 export type ForcedFrf = {
@@ -48,7 +49,10 @@ export function forcedDerived(p: ForcedParams): ForcedDerived {
   const { zeta, r, excitation } = p;
   const wn = forcedNaturalFrequency(p);
   const X = steadyAmplitude(p);
-  if (X === null) notes.push('At ζ = 0 and r = 1 the response grows without bound (xs = F̂ t sin(ωn t)/(2 m ωn)): X, M, phase, FT and TRf do not exist (nor the r = 1 point of frf).');
+  if (X === null) {
+    notes.push('At ζ = 0 and r = 1 the response grows without bound (xs = F̂ t sin(ωn t)/(2 m ωn)): X, M, phase, FT and TRf do not exist (nor the r = 1 point of frf).');
+    if (!steadyPartExists(p)) notes.push('Here F̂ tEnd/(2 m ωn) is beyond the largest double (about 1.8e308 m): the channel xs is absent, while x itself is finite.');
+  }
   else if (!Number.isFinite(X)) notes.push('The steady amplitude X = M F̂/k is beyond the largest double (about 1.8e308 m) here: X and the channel xs are absent, while x itself is finite.');
   const peak = resonancePeak(zeta, excitation);
   if (peak === null) notes.push(zeta === 0 ? 'Undamped: the peak of M is infinite at r = 1, so rPeak and Mpeak do not exist.' : 'For ζ ≥ 1/√2 the magnification has no peak at a finite r ≠ 0: rPeak and Mpeak do not exist.');

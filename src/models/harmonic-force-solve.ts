@@ -8,7 +8,7 @@ import type { Trajectory } from '../core/trajectory.ts';
 import { dampingCoefficient } from './free-vibration.ts';
 import { oscillationPeriod } from './oscillator.ts';
 import { forceAmplitude, forcedNaturalFrequency, forcingFrequency, steadyAmplitude, type ForcedParams } from './harmonic-force.ts';
-import { particularSolution } from './harmonic-force-steady.ts';
+import { particularSolution, steadyPartExists } from './harmonic-force-steady.ts';
 import { integrate } from './integrate.ts';
 
 export const FORCED_CHANNELS = ['x', 'v', 'F', 'xs'] as const;
@@ -21,7 +21,8 @@ export function solveForced(p: ForcedParams): Trajectory {
   const Fh = forceAmplitude(p);
   const xs = particularSolution(p);
   const amp = displacementScale(p);
-  return integrate(
+  const absent = steadyPartExists(p) ? [] : ['xs'];
+  const traj = integrate(
     {
       rhs: (t, y, d) => {
         d[0] = y[1];
@@ -37,10 +38,12 @@ export function solveForced(p: ForcedParams): Trajectory {
       out[0] = y[0];
       out[1] = y[1];
       out[2] = Fh * Math.cos(W * t);
-      out[3] = xs(t)[0];
+      out[3] = absent.length ? NaN : xs(t)[0];
     },
   );
+  return absent.length ? { ...traj, absent } : traj;
 }
+
 
 /**
  * A typical |x| (m) for the absolute tolerance: the start, and the forced part — the steady amplitude, but no more

@@ -25,3 +25,12 @@ export function particularSolution(p: ForcedParams): (t: number) => [number, num
     return [X * Math.cos(a), -X * W * Math.sin(a)];
   };
 }
+
+/**
+ * Whether xs is a finite number over the whole run: |xs| ≤ X off the undamped resonance, and ≤ F̂·tEnd/(2 m ωn)
+ * on it (it grows linearly there). Beyond the largest double the channel is absent (Trajectory.absent).
+ */
+export function steadyPartExists(p: ForcedParams): boolean {
+  if (isUndampedResonance(p.r, p.zeta)) return Number.isFinite((forceAmplitude(p) / (2 * p.m * forcedNaturalFrequency(p))) * p.tEnd);
+  return Number.isFinite(steadyAmplitude(p) ?? 0);
+}

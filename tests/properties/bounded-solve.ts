@@ -40,3 +40,14 @@ export function boundedSolves(model: DemoModel, p: Params, budget: Budget): Traj
   budget.expensive--;
   return [first.traj, model.solve(p)];
 }
+
+/** fn() with the lowered cap in force: a derive() that solves (friction's) then costs what a cheap solve does. */
+export function withLowCap<T>(fn: () => T): T {
+  if (!stepCap.installed) throw new Error('the lowered step cap is not installed: vi.mock the path of src/models/integrate.ts (see step-cap.ts)');
+  stepCap.limit = LOW_CAP;
+  try {
+    return fn();
+  } finally {
+    stepCap.limit = undefined;
+  }
+}

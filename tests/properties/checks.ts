@@ -71,6 +71,10 @@ export function checkTrajectory(model: DemoModel, p: Params, traj: Trajectory, s
     if (typeof traj.truncated !== 'string' || traj.truncated.trim() === '') fail(`truncated is ${JSON.stringify(traj.truncated)}, not a reason`);
     if (!(traj.tReached < traj.tEnd)) fail(`truncated ("${traj.truncated}") but tReached = tEnd = ${traj.tEnd}`);
   }
+  const absent = new Set(traj.absent ?? []);
+  for (const k of absent) if (!keys.includes(k)) fail(`absent channel ${k} is not a channel`);
+  const notes = absent.size ? model.derive(p).notes.join(' ') : '';
+  for (const k of absent) if (!notes.includes(k)) fail(`channel ${k} is absent but no note of derive() names it`);
   // Outside [t0, tReached] at() clamps; it must stay finite there too (the scrubber can ask for any t).
   const ts = [...sampleTimes(traj, samples), -1, traj.tEnd, traj.tEnd * 2 + 1];
   for (const t of ts) {
@@ -78,7 +82,9 @@ export function checkTrajectory(model: DemoModel, p: Params, traj: Trajectory, s
     if (!Number.isFinite(f.t)) fail(`at(${t}).t = ${f.t}`);
     for (const k of keys) {
       const v = f[k];
-      if (typeof v !== 'number' || !Number.isFinite(v)) fail(`at(${t}).${k} = ${v} (tReached ${traj.tReached}, truncated: ${traj.truncated})`);
+      // An absent channel (Trajectory.absent: beyond the doubles for these parameters) is NaN throughout.
+      if (absent.has(k)) { if (!Number.isNaN(v)) fail(`at(${t}).${k} = ${v}, but ${k} is listed as absent`); }
+      else if (typeof v !== 'number' || !Number.isFinite(v)) fail(`at(${t}).${k} = ${v} (tReached ${traj.tReached}, truncated: ${traj.truncated})`);
     }
   }
 }

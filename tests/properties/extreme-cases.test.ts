@@ -10,6 +10,7 @@ import { applyLimits } from '../../src/core/cross-key-limits.ts';
 import type { DerivedValue } from '../../src/core/demo-model.ts';
 import { impulsePeak } from '../../src/models/pulse-peak.ts';
 import { checkDerived } from './checks.ts';
+import { runSim } from '../../src/cli/sim.ts';
 
 type Values = Readonly<Record<string, DerivedValue>>;
 
@@ -48,6 +49,31 @@ describe('extreme valid values: right or plainly absent (issue 16)', () => {
     const soft = derived('forced', { excitation: 'force', k: 5e-324, zeta: 0.1, r: 0.5, F0: 1 });
     expect(soft.values.X).toBeNull();
     expect(rel(num(soft.values.FT), Math.hypot(1, 0.1) / Math.hypot(0.75, 0.1))).toBeLessThan(1e-14);
+  });
+
+  it('forced: the channel xs is absent where X is beyond the doubles (was ±Infinity at k = 5e-324): NaN throughout, named in a note, null in JSON, empty in CSV', () => {
+    const model = findDemo('forced')!;
+    const p = applyLimits(model, { ...defaults(model.params), excitation: 'force', k: 5e-324, F0: 1e-6, tEnd: 1e-12 }, 'lenient').params;
+    const traj = model.solve!(p);
+    expect(traj.absent).toEqual(['xs']);
+    for (const t of [0, 5e-13, 1e-12]) {
+      const f = traj.at(t);
+      expect(Number.isNaN(f.xs)).toBe(true);
+      expect(Number.isFinite(f.x) && Number.isFinite(f.v) && Number.isFinite(f.F)).toBe(true);
+    }
+    expect(derived('forced', p).notes).toMatch(/channel xs (is|are) absent|X and the channel xs are absent/);
+    let out = '';
+    expect(runSim(['forced', 'k=5e-324', 'F0=1e-6', 'tEnd=1e-12', '--dt=5e-13'], { out: (s) => { out += s; }, err: () => undefined })).toBe(0);
+    const json = JSON.parse(out) as { series: Record<string, (number | null)[]> };
+    expect(json.series.xs).toEqual([null, null, null]);
+    expect(json.series.x.every((v) => typeof v === 'number')).toBe(true);
+    out = '';
+    runSim(['forced', 'k=5e-324', 'F0=1e-6', 'tEnd=1e-12', '--dt=5e-13', '--format=csv'], { out: (s) => { out += s; }, err: () => undefined });
+    expect(out.trim().split(/\r?\n/).slice(1).map((row) => row.split(',').at(-1))).toEqual(['', '', '']);
+    // On the undamped resonance xs grows as F̂ t/(2 m ωn): absent only once that is beyond the doubles by tEnd.
+    const res = { ...defaults(model.params), excitation: 'force', zeta: 0, r: 1 };
+    expect(model.solve!(applyLimits(model, res, 'lenient').params).absent).toBeUndefined();
+    expect(model.solve!(applyLimits(model, { ...res, k: 5e-324, m: 5e-324, F0: 1e9, tEnd: 1 }, 'lenient').params).absent).toEqual(['xs']);
   });
 
   it('friction: xf = μmg/k as a scaled product (was 0), xf and drop null beyond the doubles (were Infinity), no throw at k = 5e-324', () => {

@@ -10,7 +10,7 @@ import { describe, expect, it, vi } from 'vitest';
 import fc from 'fast-check';
 import { demos } from '../../src/demos/registry.ts';
 import { modelParamsArb } from '../support/arbitrary-params.ts';
-import { boundedSolves, type Budget } from './bounded-solve.ts';
+import { boundedSolves, withLowCap, type Budget } from './bounded-solve.ts';
 import { checkDerived, checkTrajectory } from './checks.ts';
 import { check, FULL, runs, TIMEOUT } from './config.ts';
 
@@ -26,7 +26,8 @@ it('the registry holds demos with distinct ids', () => {
 
 /**
  * VL_EXTREME=1 adds the 'extreme' tier (down to the smallest subnormal); not in npm test (its classes are named cases in
- * extreme-cases.test.ts). It still finds forced's channel xs at ±Infinity where X is beyond the doubles (k = 5e-324).
+ * extreme-cases.test.ts). A channel that does not exist there (forced's xs where X is beyond the doubles, k = 5e-324)
+ * is listed in Trajectory.absent, NaN throughout, with a note (checkTrajectory).
  */
 const EXTREME = process.env.VL_EXTREME === '1';
 
@@ -36,26 +37,25 @@ for (const model of demos) {
       it('derive() and solve() stay finite for extreme valid values (VL_EXTREME=1)', () => {
         const budget: Budget = { expensive: EXPENSIVE };
         check(fc.property(modelParamsArb(model, { tier: 'extreme' }), (p) => {
-          checkDerived(model, p);
+          withLowCap(() => checkDerived(model, p));
           if (model.kind === 'time') for (const traj of boundedSolves(model, p, budget)) checkTrajectory(model, p, traj);
         }), runs(model.id === 'friction' ? 30 : 300)); // friction: its derive runs the whole event-located solve (below)
       }, TIMEOUT);
     }
 
     it('derive() is finite for any valid parameters (null only with a note)', () => {
-      // friction's derive() runs its whole event-located solve (up to the step cap at extreme settings), so it
-      // gets fewer cases than the closed-form derives.
-      check(fc.property(modelParamsArb(model), (p) => { checkDerived(model, p); }), runs(model.id === 'friction' ? 30 : 300));
+      // friction's derive() runs its whole event-located solve, under the lowered cap like every solve here (its
+      // real-cap path is the solve property's, below), and gets fewer cases than the closed-form derives.
+      check(fc.property(modelParamsArb(model), (p) => { withLowCap(() => checkDerived(model, p)); }), runs(model.id === 'friction' ? 30 : 300));
     }, TIMEOUT);
 
     if (model.kind === 'time') {
       it('solve() is finite on [0, tReached] or a clean truncation, for any valid parameters', () => {
         const budget: Budget = { expensive: EXPENSIVE };
-        // friction's solve locates every stick and slip on its way (up to the step cap at extreme settings): 200
-        // of its cases took 20 s here, a third of the test's minute on a busy machine, so it draws 60.
+        // friction's own solver loop (every stick and slip located) reads the same lowered cap (step-cap.ts).
         check(fc.property(modelParamsArb(model), (p) => {
           for (const traj of boundedSolves(model, p, budget)) checkTrajectory(model, p, traj);
-        }), runs(model.id === 'friction' ? 60 : 200));
+        }), runs(200));
       }, TIMEOUT);
     }
 

@@ -5,7 +5,7 @@
  * one in about every third case — far too many for `npm test`.
  *
  * So a test file that solves many random cases replaces integrate() by the same function with a lower cap
- * while `stepCap.limit` is set:
+ * while `stepCap.limit` is set (and stepCap(), which a model's own solver loop reads, as friction's does):
  *   vi.mock('../../src/models/integrate.ts', async (orig) => (await import('./step-cap.ts')).withStepLimit(await orig()));
  * Everything else (the model's solve, the integrator, the truncation notice) is the real code; only the
  * number at which the deterministic cap stops a solve changes. A few capped cases per model are then run again
@@ -20,6 +20,11 @@ export function withStepLimit(mod: typeof Integrate): typeof Integrate {
   stepCap.installed = true;
   return {
     ...mod,
+    // A solver loop of a model's own (friction's event-located phases) reads its cap from stepCap(): lowered alike.
+    stepCap(dimension) {
+      const real = mod.stepCap(dimension);
+      return stepCap.limit === undefined ? real : Math.min(real, stepCap.limit);
+    },
     integrate(sys, channels, map) {
       const limit = stepCap.limit;
       if (limit === undefined) return mod.integrate(sys, channels, map);
