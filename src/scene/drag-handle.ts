@@ -42,6 +42,26 @@ export function alongAxis(rest: number, scale: number, body: number, grabbed: nu
   return (c) => (Number.isFinite(scale) && scale !== 0 ? (c - offset - rest) / scale : Number.NaN);
 }
 
+/** A block dragged along x (the scenes with one block on a floor): the display scale held while it is dragged. */
+export interface BlockDrag {
+  /** The scale (px per metre) to draw with now: k, or the one held since the grab. */
+  scale(k: number): number;
+  /** Where the block is drawn now (its centre, px): the grab keeps that point under the pointer. */
+  at(x: number): void;
+}
+
+/** Declare `el`, drawn at `restX + value·scale`, as the handle of `key` (default 'x0'). */
+export function blockDrag(stage: Stage, el: SVGGraphicsElement, restX: number, key = 'x0', name = 'Block'): BlockDrag {
+  const hold = scaleHold();
+  let bx = restX;
+  draggable(stage, {
+    el, name, key,
+    grab: (at) => { const f = alongAxis(restX, hold.hold(), bx, at.x); return (pt) => f(pt.x); },
+    release: () => hold.free(),
+  });
+  return { scale: (k) => hold.use(k), at: (x) => { bx = x; } };
+}
+
 /** The angle (rad, from the downward vertical, positive towards +x) of point `pt` around the pivot, in (−π, π]. */
 export function angleAround(pivot: Point, pt: Point): number {
   return Math.atan2(pt.x - pivot.x, pt.y - pivot.y);

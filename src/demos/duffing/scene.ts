@@ -11,7 +11,7 @@ import { springPath } from '../../scene/spring.ts';
 import { lengthText, niceLength } from '../../scene/nice-length.ts';
 import { textUnits } from '../../scene/readable-text.ts';
 import { setAttrs, svgEl } from '../../dom/svg.ts';
-import { alongAxis, draggable, scaleHold } from '../../scene/drag-handle.ts';
+import { blockDrag } from '../../scene/drag-handle.ts';
 import { softeningBarrier } from '../../models/duffing.ts';
 import { balanceAmplitudes } from '../../models/duffing-balance.ts';
 import { responseGrid } from './response-curves.ts';
@@ -77,17 +77,12 @@ export function duffingScene(label0: string): SceneSpec<P, DuffingDemoDerived> {
       const force = arrow(stage, 'part-arrow force-arrow');
       const bar = scaleBar(stage);
       const barLabel = label(stage, 'rest-mark');
-      const hold = scaleHold();
-      let bx = REST_X;
-      draggable(stage, {
-        el: blk.el, name: 'Block', key: 'x0',
-        grab: (at) => { const x = alongAxis(REST_X, hold.hold(), bx, at.x); return (pt) => x(pt.x); },
-        release: () => hold.free(),
-      });
+      const drag = blockDrag(stage, blk.el, REST_X);
       return (p, f) => {
-        const scale = hold.use(scaleOf(p)); // px per metre
+        const scale = drag.scale(scaleOf(p)); // px per metre
         const off = Math.min(LIMIT, Math.max(-LIMIT, f.x * scale));
-        bx = REST_X + off;
+        const bx = REST_X + off;
+        drag.at(bx);
         const cy = GROUND_Y - BLOCK_H / 2;
         blk.set(bx, cy);
         const withDash = p.zeta > 0;

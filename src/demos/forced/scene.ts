@@ -12,7 +12,7 @@ import { arrow, block, dashpot, label, scaleBar, spring, wall } from '../../scen
 import { lengthText, niceLength } from '../../scene/nice-length.ts';
 import { displayGain } from '../../scene/transform.ts';
 import { setAttrs, svgEl } from '../../dom/svg.ts';
-import { alongAxis, draggable, scaleHold } from '../../scene/drag-handle.ts';
+import { blockDrag } from '../../scene/drag-handle.ts';
 import { forceAmplitude, forcingFrequency } from '../../models/harmonic-force.ts';
 import type { forced } from './definition.ts';
 import { forcedDisplayAmplitude } from './display-amplitude.ts';
@@ -60,17 +60,12 @@ export function forcedScene(): SceneSpec<P> {
       const caption = label(stage, 'rest-mark forced-caption');
       const bar = scaleBar(stage);
       const force = arrow(stage, 'part-arrow force-arrow');
-      const hold = scaleHold();
-      let bx = REST_X;
-      draggable(stage, {
-        el: blk.el, name: 'Block', key: 'x0',
-        grab: (at) => { const x = alongAxis(REST_X, hold.hold(), bx, at.x); return (pt) => x(pt.x); },
-        release: () => hold.free(),
-      });
+      const drag = blockDrag(stage, blk.el, REST_X);
       return (p, f) => {
         const gain = displayGain(forcedDisplayAmplitude(p), MOTION_PX, PX_PER_M);
-        const k = hold.use(PX_PER_M * gain);
-        bx = REST_X + f.x * k;
+        const k = drag.scale(PX_PER_M * gain);
+        const bx = REST_X + f.x * k;
+        drag.at(bx);
         const cy = GROUND_Y - BLOCK_H / 2;
         blk.set(bx, cy);
         const unbalance = p.excitation === 'unbalance';

@@ -11,7 +11,7 @@ import type { SceneSpec } from '../../scene/scene-spec.ts';
 import type { Stage } from '../../scene/stage.ts';
 import { formatValue } from '../../core/format.ts';
 import { setAttrs, svgEl } from '../../dom/svg.ts';
-import { alongAxis, draggable, scaleHold } from '../../scene/drag-handle.ts';
+import { blockDrag } from '../../scene/drag-handle.ts';
 import { arrow, block, dashpot, label, scaleBar, spring, wall } from '../../scene/parts.ts';
 import { displayGain } from '../../scene/transform.ts';
 import { lengthText, niceLength } from '../../scene/nice-length.ts';
@@ -87,19 +87,14 @@ export function frictionScene(label_: string): SceneSpec<FrictionDemoParams, Fri
       const velLabel = label(stage, 'fr-arrow-label fr-velocity-label');
       const status = label(stage, 'rest-mark fr-status');
       const bar = scaleBar(stage);
-      const hold = scaleHold();
-      let bx = REST_X;
-      draggable(stage, {
-        el: blk.el, name: 'Block', key: 'x0',
-        grab: (at) => { const x = alongAxis(REST_X, hold.hold(), bx, at.x); return (pt) => x(pt.x); },
-        release: () => hold.free(),
-      });
+      const drag = blockDrag(stage, blk.el, REST_X);
       return (p: FrictionDemoParams, f: Frame, d: Derived<FrictionDerived['values']>) => {
         const { wn, fs, xf } = frictionConstants(p);
         const amp = drawingAmplitude(p);
         const gain = displayGain(amp, REACH_PX, PX_PER_M);
-        const k = hold.use(PX_PER_M * gain);
-        bx = REST_X + f.x * k;
+        const k = drag.scale(PX_PER_M * gain);
+        const bx = REST_X + f.x * k;
+        drag.at(bx);
         const cy = FLOOR_Y - BLOCK_H / 2;
         blk.set(bx, cy);
         const left = WALL_X, right = bx - BLOCK_W / 2;

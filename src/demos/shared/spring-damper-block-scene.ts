@@ -10,7 +10,7 @@ import type { SceneSpec } from '../../scene/scene-spec.ts';
 import { formatValue } from '../../core/format.ts';
 import { arrow, block, dashpot, label, scaleBar, spring, wall } from '../../scene/parts.ts';
 import { displayGain } from '../../scene/transform.ts';
-import { alongAxis, draggable, scaleHold } from '../../scene/drag-handle.ts';
+import { blockDrag, draggable } from '../../scene/drag-handle.ts';
 import { lengthText, niceLength } from '../../scene/nice-length.ts';
 
 export interface SdofSceneOptions<P extends Params> {
@@ -52,24 +52,18 @@ export function springDamperBlock<P extends Params, D extends DerivedValues = De
       const bar = scaleBar(stage);
       const force = o.force ? arrow(stage, 'part-arrow force-arrow') : null;
       const ch = o.channel ?? 'x';
-      const hold = scaleHold();
-      let bx = REST_X;
-      if (o.dragKey) {
-        draggable(stage, {
-          el: blk.el, name: 'Block', key: o.dragKey,
-          grab: (at) => { const f = alongAxis(REST_X, hold.hold(), bx, at.x); return (pt) => f(pt.x); },
-          release: () => hold.free(),
-        });
-      } else if (o.noDrag) draggable(stage, { el: blk.el, name: 'Block', why: o.noDrag });
+      const drag = o.dragKey ? blockDrag(stage, blk.el, REST_X, o.dragKey) : null;
+      if (!o.dragKey && o.noDrag) draggable(stage, { el: blk.el, name: 'Block', why: o.noDrag });
       return (p: P, f: Frame) => {
         const amp = o.amplitude(p);
         // The block may swing 110 px; the shaken wall only as far as the room on its left (WALL_X − 26 − 4 px).
         const gain = Math.min(displayGain(amp, 110, PX_PER_M), o.baseAmplitude ? displayGain(o.baseAmplitude(p), WALL_X - 30, PX_PER_M) : Infinity);
-        const k = hold.use(PX_PER_M * gain);
+        const k = drag ? drag.scale(PX_PER_M * gain) : PX_PER_M * gain;
         const x = f[ch] * k;
         const z = o.baseChannel ? f[o.baseChannel] * k : 0;
         base.move(z, 0);
-        bx = REST_X + x;
+        const bx = REST_X + x;
+        drag?.at(bx);
         const cy = GROUND_Y - BLOCK_H / 2;
         blk.set(bx, cy);
         const left = WALL_X + z, right = bx - BLOCK_W / 2;
