@@ -37,3 +37,17 @@ describe('exportCsv', () => {
     expect(meta['zeta']).toBe('0.05');
   });
 });
+
+describe('CSV export with kept runs', () => {
+  it('adds each kept run as columns and its parameters as metadata rows', () => {
+    const p = defaults(free.params), k = { ...p, k: 400 };
+    const csv = exportCsv(free, p, [0, 0.5], { x: [0.05, 0.01] }, null, [{ name: 'run 1', params: k, series: { x: [0.05, Number.NaN] } }]);
+    const rows = parse(csv);
+    expect(rows[0].slice(0, 3)).toEqual(['t [s]', 'x [m]', 'run 1: x [m]']);
+    expect(rows[1].slice(0, 3)).toEqual(['0', '0.05', '0.05']);
+    expect(rows[2].slice(0, 3)).toEqual(['0.5', '0.01', '']);
+    const meta = rows.slice(1).map((r) => [r[r.length - 2], r[r.length - 1]]);
+    expect(meta).toContainEqual(['run 1: k [N/m]', '400']);
+    expect(new Set(rows.map((r) => r.length)).size).toBe(1);
+  });
+});

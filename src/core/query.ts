@@ -7,6 +7,7 @@ import { applyLimits } from './cross-key-limits.ts';
 import { defaults, parseNumber, type Params } from './param.ts';
 import { resolveParams } from './resolve.ts';
 import { clip } from './clip.ts';
+import { keptValue, parseKept } from './kept-runs.ts';
 
 /** Page options that are not physics parameters (they never collide with a spec key). */
 /** The words each page option accepts (fuzz takes any short word). */
@@ -16,9 +17,10 @@ export const OPTION_WORDS: Readonly<Record<string, readonly string[]>> = {
   freq: ['rads', 'Hz'],
   damping: ['ratio', 'percent'],
   play: ['0', '1'],
+  grid: ['0', '1'],
 };
 
-export const RESERVED = ['t', 'embed', 'lock', 'controls', 'theme', 'fuzz', 'angle', 'freq', 'damping', 'play'] as const;
+export const RESERVED = ['t', 'embed', 'lock', 'controls', 'theme', 'fuzz', 'angle', 'freq', 'damping', 'play', 'grid', 'keep'] as const;
 
 export interface PageState {
   params: Params;
@@ -29,6 +31,8 @@ export interface PageState {
   lock: string[];
   /** Hide the parameter controls (embed option). */
   hideControls: boolean;
+  /** Kept runs (their parameters, each complete and valid), drawn as ghosts; absent when the link keeps none. */
+  kept?: Params[];
   /** Other page options, raw (theme, display units…), already checked to be short and printable. */
   options: Record<string, string>;
 }
@@ -78,7 +82,13 @@ export function parseQuery(model: DemoModel, search: string): ParsedQuery {
       else notices.push(`Link: lock names an unknown parameter "${clip(k)}".`);
     }
   }
-  for (const k of ['theme', 'angle', 'freq', 'damping', 'fuzz', 'play']) {
+  const kept = sp.getAll('keep');
+  if (kept.length) {
+    const r = parseKept(model, kept);
+    if (r.runs.length) state.kept = r.runs;
+    notices.push(...r.notices);
+  }
+  for (const k of ['theme', 'angle', 'freq', 'damping', 'fuzz', 'play', 'grid']) {
     const v = first(k);
     if (v === null) continue;
     const allowed = OPTION_WORDS[k];
@@ -101,7 +111,8 @@ export function serializeQuery(model: DemoModel, state: PageState, full = false)
   if (state.hideControls) sp.set('controls', '0');
   if (state.lock.length) sp.set('lock', state.lock.join(','));
   for (const [k, v] of Object.entries(state.options)) sp.set(k, v);
-  return sp.toString().replace(/%2C/g, ',');
+  for (const run of state.kept ?? []) sp.append('keep', keptValue(model, run));
+  return sp.toString().replace(/%2C/g, ',').replace(/%3A/g, ':');
 }
 
 /** Shortest decimal that reads back to the same double. */

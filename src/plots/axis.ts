@@ -18,8 +18,12 @@ export interface AxisTick {
 
 const SIZE = 6, PAD = 3;
 
-/** Draw (or redraw) an axis into `g`: about `count` ticks, labelled by the scale's tickFormat(count, spec). */
-export function drawAxis(g: SVGGElement, scale: Scale, orient: AxisOrient, count: number, spec?: string): AxisTick[] {
+/**
+ * Draw (or redraw) an axis into `g`: about `count` ticks, labelled by the scale's tickFormat(count, spec). With
+ * `grid` (the plotting area's depth, px) each tick also gets a gridline across the plot, shown only when the page
+ * has gridlines on (the stylesheet's :root.show-grid).
+ */
+export function drawAxis(g: SVGGElement, scale: Scale, orient: AxisOrient, count: number, spec?: string, grid = 0): AxisTick[] {
   const values = scale.ticks(count), format = scale.tickFormat(count, spec);
   const offset = typeof window !== 'undefined' && window.devicePixelRatio > 1 ? 0 : 0.5;
   const [r0, r1] = scale.range().map((r) => r + offset);
@@ -36,6 +40,7 @@ export function drawAxis(g: SVGGElement, scale: Scale, orient: AxisOrient, count
     if (!Number.isFinite(p)) continue;
     const tick = svgEl('g', { class: 'tick', opacity: 1, transform: left ? `translate(0,${p})` : `translate(${p},0)` });
     svgEl('line', { stroke: 'currentColor', [`${at}2`]: String(k * SIZE) }, tick);
+    if (grid) svgEl('line', { class: 'grid-line', [`${at}2`]: String(-k * grid) }, tick);
     const text = svgEl('text', { fill: 'currentColor', [at]: String(k * (SIZE + PAD)), dy: left ? '0.32em' : '0.71em' }, tick);
     text.textContent = format(value);
     kids.push(tick);

@@ -11,6 +11,7 @@ import type { Curve, CurvePlotSpec } from './plot-types.ts';
 import type { PlotData, PlotView } from './plot-view.ts';
 import type { DragHandle } from '../dom/draggable.ts';
 import { unitView, SI_UNITS } from '../core/display-units.ts';
+import { ghostFooter, ghostPath } from './ghost-lines.ts';
 
 /** The guide labels' row at the top of a plot, px. */
 const GUIDE_ROW = 16;
@@ -31,6 +32,7 @@ export function curvePlot(container: HTMLElement, spec: CurvePlotSpec): PlotView
   const f = createPlotFrame(container, spec.title, spec.x, spec.y);
   f.root.dataset.plot = spec.id;
   const guidesG = svgEl('g', { class: 'guides' }, f.marks);
+  const ghostsG = svgEl('g', { class: 'ghosts' }, f.marks);
   const curvesG = svgEl('g', { class: 'curves' }, f.marks);
   const markersG = svgEl('g', { class: 'markers' }, f.overlay);
   let curves: Curve[] = [];
@@ -53,6 +55,9 @@ export function curvePlot(container: HTMLElement, spec: CurvePlotSpec): PlotView
     handles,
     update(data: PlotData) {
       curves = spec.curves(data.params, data.derived);
+      // Kept runs: their own curves (the faint background ones left out), faded under the current ones.
+      const ghosts = (data.ghosts ?? []).map((g) => spec.curves(g.params, g.derived).filter((c) => c.style !== 'faint'));
+      const every = [...curves, ...ghosts.flat()];
       const markers = spec.markers?.(data.params, data.derived) ?? [];
       const logX = spec.x.scale === 'log', logY = spec.y.scale === 'log';
       const ux = unitView('', spec.x.unit, data.units ?? SI_UNITS), uy = unitView('', spec.y.unit, data.units ?? SI_UNITS);
@@ -61,13 +66,15 @@ export function curvePlot(container: HTMLElement, spec: CurvePlotSpec): PlotView
       const fy = uy.factor;
       const xd0 = spec.xDomain?.(data.params);
       const yd0 = spec.yDomain?.(data.params);
-      const xd: [number, number] = xd0 ? [xd0[0] * fx, xd0[1] * fx] : extent(curves.flatMap((c) => Array.from(c.x, (v) => v * fx)), 0, logX);
+      const xd: [number, number] = xd0 ? [xd0[0] * fx, xd0[1] * fx] : extent(every.flatMap((c) => Array.from(c.x, (v) => v * fx)), 0, logX);
       const guides = spec.guides?.(data.params, data.derived) ?? [];
-      const yd: [number, number] = yd0 ? [yd0[0] * fy, yd0[1] * fy] : extent([...curves.flatMap((c) => Array.from(c.y, (v) => v * fy)), ...markers.map((m) => m.y * fy)], 0.08, logY);
+      const yd: [number, number] = yd0 ? [yd0[0] * fy, yd0[1] * fy] : extent([...every.flatMap((c) => Array.from(c.y, (v) => v * fy)), ...markers.map((m) => m.y * fy)], 0.08, logY);
       // Guide labels run along the top: an automatic axis keeps a row free for them above the curves.
       if (!yd0 && guides.length) yd[1] = headroom(yd, logY, GUIDE_ROW / (f.height - 70));
       const legend = curves.map((c, i) => ({ c, i })).filter(({ c }) => c.label && c.style !== 'faint').map(({ c, i }) => ({ label: c.label!, style: styleOf(c, i) }));
-      f.layout(xd, yd, legend, { x: ux.unit, y: uy.unit, yLabel: spec.yLabel?.(data.params) });
+      f.layout(xd, yd, legend, { x: ux.unit, y: uy.unit, yLabel: spec.yLabel?.(data.params) }, ghostFooter(data.ghosts));
+      ghostsG.replaceChildren();
+      ghosts.forEach((cs, gi) => cs.forEach((c, i) => ghostPath(ghostsG, linePath(c.x, c.y, f.x, f.y, fx, fy), styleOf(c, i), gi)));
       curvesG.replaceChildren();
       curves.forEach((c, i) => {
         const st = styleOf(c, i);

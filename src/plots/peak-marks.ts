@@ -15,7 +15,15 @@ import type { PlotData } from './plot-view.ts';
 /** Peaks marked at most (the labels of more would crowd the plot; the decrement may use any of them). */
 const MARKED = 12;
 
-export function peakMarks(f: PlotFrame, channel: string): { update(d: PlotData, fy: number): void } {
+export interface PeakMarks {
+  update(d: PlotData, fy: number): void;
+  /** The peaks marked now (none while the toggle is off). */
+  shown(): readonly Peak[];
+  /** The plot's tool row (other tools add their controls to it). */
+  tools: HTMLElement;
+}
+
+export function peakMarks(f: PlotFrame, channel: string): PeakMarks {
   const g = svgEl('g', { class: 'peak-marks' }, f.overlay);
   const id = uid('peaks');
   const toggle = h('button', { type: 'button', class: 'btn btn-small plot-tool', 'aria-pressed': 'false', 'aria-controls': id }, 'Peaks');
@@ -23,7 +31,8 @@ export function peakMarks(f: PlotFrame, channel: string): { update(d: PlotData, 
   const to = h('select', { 'aria-label': 'Decrement to peak' });
   const out = h('output', { class: 'peak-readout', 'aria-live': 'polite' });
   const pick = h('span', { class: 'peak-pick', hidden: true }, 'δ from peak ', from, ' to ', to, ' ', out);
-  f.root.append(h('div', { class: 'plot-tools', id }, toggle, pick));
+  const tools = h('div', { class: 'plot-tools', id }, toggle, pick);
+  f.root.append(tools);
   let on = false, last: { d: PlotData; fy: number } | null = null, peaks: Peak[] = [];
 
   const fillSelect = (s: HTMLSelectElement, n: number, chosen: number): void => {
@@ -64,5 +73,5 @@ export function peakMarks(f: PlotFrame, channel: string): { update(d: PlotData, 
   toggle.addEventListener('click', () => { on = !on; toggle.setAttribute('aria-pressed', String(on)); draw(); });
   from.addEventListener('change', readout);
   to.addEventListener('change', readout);
-  return { update(d, fy) { last = { d, fy }; if (on) draw(); } };
+  return { tools, update(d, fy) { last = { d, fy }; if (on) draw(); }, shown: () => (on ? peaks.slice(0, MARKED) : []) };
 }

@@ -25,11 +25,21 @@ export interface PlotFrame {
   y: Scale;
   width: number;
   height: number;
-  /** Set the domains and redraw axes, title and legend. */
-  layout(xDomain: [number, number], yDomain: [number, number], legend: { label: string; style: SeriesStyle }[], units?: { x?: string; y?: string; yLabel?: string }): void;
+  /**
+   * Set the domains and redraw axes, title and legend. `footer` lists more curves (the kept runs) in rows under
+   * the axis, each row a swatch and its label: the SVG grows by a row each, so its export carries them.
+   */
+  layout(xDomain: [number, number], yDomain: [number, number], legend: { label: string; style: SeriesStyle }[], units?: { x?: string; y?: string; yLabel?: string }, footer?: readonly LegendItem[]): void;
 }
 
 const M = { left: 62, right: 14, top: 30, bottom: 40 };
+/** A footer row's height, px. */
+const ROW = 16;
+
+export interface LegendItem {
+  label: string;
+  style: SeriesStyle;
+}
 
 export function createPlotFrame(container: HTMLElement, title: string, xAxis: AxisSpec, yAxis: AxisSpec, height = 210): PlotFrame {
   const root = document.createElement('figure');
@@ -49,6 +59,7 @@ export function createPlotFrame(container: HTMLElement, title: string, xAxis: Ax
   const marks = svgEl('g', { class: 'marks', 'clip-path': `url(#${clipId})` }, svg);
   const overlay = svgEl('g', { class: 'overlay' }, svg);
   const legendG = svgEl('g', { class: 'legend' }, svg);
+  const footG = svgEl('g', { class: 'legend plot-footer' }, svg);
   let observedWidth = 0;
   let keys = { size: '', x: '', y: '', text: '' };
   new ResizeObserver((entries) => { for (const e of entries) observedWidth = e.contentRect.width; }).observe(root);
@@ -57,7 +68,7 @@ export function createPlotFrame(container: HTMLElement, title: string, xAxis: Ax
     x: xAxis.scale === 'log' ? scaleLog() : scaleLinear(),
     y: yAxis.scale === 'log' ? scaleLog() : scaleLinear(),
     width: 0, height,
-    layout(xDomain, yDomain, legend, units = {}) {
+    layout(xDomain, yDomain, legend, units = {}, footer = []) {
       // The width comes from a ResizeObserver, not from reading layout here: a read in the middle of an update
       // forces a synchronous reflow, which was most of a parameter change's cost.
       if (!observedWidth) observedWidth = root.clientWidth;
@@ -68,20 +79,21 @@ export function createPlotFrame(container: HTMLElement, title: string, xAxis: Ax
       if (yAxis.scale !== 'log') frame.y.nice(5);
       // Each part is redrawn only when what it shows changed: an axis when its scale's final domain (or the width)
       // did — a y extent that moves inside the same nice domain keeps its axis —, labels and legend when theirs did.
-      const size = `${width}`, kx = `${width}|${frame.x.domain().join()}`, ky = frame.y.domain().join();
-      const kText = `${width}|${legend.map((l) => l.label).join()}|${units.x ?? ''}|${units.y ?? ''}|${units.yLabel ?? ''}`;
+      const size = `${width}|${footer.length}`, kx = `${width}|${frame.x.domain().join()}`, ky = `${width}|${frame.y.domain().join()}`;
+      const kText = `${width}|${[...legend, ...footer].map((l) => l.label).join()}|${units.x ?? ''}|${units.y ?? ''}|${units.yLabel ?? ''}`;
       if (size !== keys.size) {
-        setAttrs(svg, { viewBox: `0 0 ${width} ${height}`, width, height });
+        const total = height + footer.length * ROW;
+        setAttrs(svg, { viewBox: `0 0 ${width} ${total}`, width, height: total });
         setAttrs(clipRect, { x: M.left, y: M.top - 2, width: width - M.left - M.right, height: height - M.top - M.bottom + 4 });
         gx.setAttribute('transform', `translate(0 ${height - M.bottom})`);
         gy.setAttribute('transform', `translate(${M.left} 0)`);
       }
       if (kx !== keys.x) {
         const ticksX = Math.max(2, Math.floor((width - M.left - M.right) / 80));
-        drawAxis(gx, frame.x, 'bottom', ticksX, xAxis.scale === 'log' ? '~g' : undefined);
+        drawAxis(gx, frame.x, 'bottom', ticksX, xAxis.scale === 'log' ? '~g' : undefined, height - M.bottom - M.top);
       }
       if (ky !== keys.y) {
-        const yTicks = drawAxis(gy, frame.y, 'left', 5, yAxis.scale === 'log' ? '~g' : undefined);
+        const yTicks = drawAxis(gy, frame.y, 'left', 5, yAxis.scale === 'log' ? '~g' : undefined, width - M.left - M.right);
         if (yAxis.scale === 'log') thinLogLabels(yTicks, frame.y);
       }
       if (kText !== keys.text) {
@@ -90,6 +102,12 @@ export function createPlotFrame(container: HTMLElement, title: string, xAxis: Ax
         setAttrs(yl, { transform: `translate(14 ${(M.top + height - M.bottom) / 2}) rotate(-90)` });
         yl.textContent = axisText({ ...yAxis, label: units.yLabel ?? yAxis.label, unit: units.y ?? yAxis.unit });
         drawLegend(legendG, legend, width - M.right);
+        footG.replaceChildren();
+        footer.forEach((it, i) => {
+          const y = height + 4 + i * ROW;
+          svgEl('line', { x1: M.left, x2: M.left + 22, y1: y, y2: y, stroke: it.style.color, 'stroke-dasharray': it.style.dash, 'stroke-width': 2.5 }, footG);
+          svgEl('text', { class: 'legend-label', x: M.left + 28, y: y + 4 }, footG).textContent = it.label;
+        });
       }
       keys = { size, x: kx, y: ky, text: kText };
     },

@@ -3,6 +3,7 @@ import type { Params } from '../core/param.ts';
 import type { Derived, DerivedValues } from '../core/demo-model.ts';
 import type { AxisSpec } from './plot-frame.ts';
 import type { SeriesStyle } from './series-style.ts';
+import type { FreeStart } from '../core/envelope.ts';
 
 export interface TimeSeriesSpec {
   channel: string;
@@ -17,6 +18,13 @@ export interface TimePlotSpec<P extends Params = Params> {
   series: readonly TimeSeriesSpec[];
   /** Horizontal reference lines, e.g. the static response u = 1. */
   refLines?: (p: P) => { y: number; label: string }[];
+  /**
+   * Where the first series is a damped free run (no forcing), its start and ωn, ζ: the plot offers the envelope
+   * ±A e^(−ζωn t) when 0 < ζ < 1. null (or absent) where it does not apply.
+   */
+  envelope?: (p: P, d: Derived) => FreeStart | null;
+  /** A period to measure between zero crossings of `channel`, against the exact one (null: none exists). */
+  period?: { channel: string; exact: (p: P, d: Derived) => number | null };
 }
 
 export interface PhasePlotSpec<P extends Params = Params> {

@@ -6,6 +6,7 @@ import type { Sampled } from './sampled.ts';
 import type { DisplayUnits } from '../core/display-units.ts';
 import type { TableRows } from './table-rows.ts';
 import type { DragHandle } from '../dom/draggable.ts';
+import type { Ghost } from './ghost-lines.ts';
 
 export interface PlotData {
   params: Params;
@@ -13,6 +14,8 @@ export interface PlotData {
   traj: Trajectory;
   sampled: Sampled;
   units: DisplayUnits;
+  /** Kept runs to draw faded under the current one (time and curve plots). */
+  ghosts?: readonly Ghost[];
 }
 
 export interface PlotView {
@@ -24,6 +27,8 @@ export interface PlotView {
   handles?: DragHandle[];
   /** A time plot: the time (s) under a screen x (clientX), inside the plotted run; null off its time axis. */
   timeAt?(clientX: number): number | null;
+  /** A time plot: show the crosshair readout at t (s), or hide it (null). */
+  crosshair?(t: number | null): void;
   /** Rows for the plot's data-table view and CSV/SVG export: a header and numbers. */
   table(): { header: string[]; rows: number[][] };
   /** A time-domain plot's data-table rows on a round step dt (s), from the solution itself. */

@@ -1,4 +1,8 @@
-/** Channels against time, with a cursor (line and dots) at the scrubber time. */
+/**
+ * Channels against time, with a cursor (line and dots) at the scrubber time, the kept runs faded underneath, a
+ * crosshair readout at any time, and the reading tools under the plot: peaks and the log decrement, settling
+ * time, the envelope and a measured period where the demo's spec offers them.
+ */
 import { createPlotFrame, extent } from './plot-frame.ts';
 import { linePath } from './line-path.ts';
 import { seriesStyle } from './series-style.ts';
@@ -8,6 +12,12 @@ import type { PlotData, PlotView } from './plot-view.ts';
 import { unitView, SI_UNITS } from '../core/display-units.ts';
 import { timeRows } from './table-rows.ts';
 import { peakMarks } from './peak-marks.ts';
+import { crosshair } from './crosshair.ts';
+import { envelopeMarks } from './envelope-marks.ts';
+import { settlingMarks } from './settling-marks.ts';
+import { periodMarks } from './period-marks.ts';
+import { ghostFooter, ghostPath } from './ghost-lines.ts';
+import { formatValue } from '../core/format.ts';
 
 /** Vertical distance between two series' direct labels, px. */
 const TAG_GAP = 16;
@@ -17,6 +27,7 @@ export function timePlot(container: HTMLElement, spec: TimePlotSpec): PlotView {
   f.root.dataset.plot = spec.id;
   f.svg.classList.add('time-scrub');
   const refs = svgEl('g', { class: 'ref-lines' }, f.marks);
+  const ghostsG = svgEl('g', { class: 'ghosts' }, f.marks);
   const paths = spec.series.map((_, i) => {
     const st = seriesStyle(i);
     return svgEl('path', { class: 'series', stroke: st.color, 'stroke-dasharray': st.dash, 'stroke-width': st.width, fill: 'none' }, f.marks);
@@ -31,8 +42,12 @@ export function timePlot(container: HTMLElement, spec: TimePlotSpec): PlotView {
     return t;
   }) : [];
   const peaks = spec.series.length ? peakMarks(f, spec.series[0].channel) : null;
+  const settling = peaks ? settlingMarks(f, peaks.tools, spec.series[0].channel) : null;
+  const env = peaks && spec.envelope ? envelopeMarks(f, peaks.tools, (d) => spec.envelope!(d.params, d.derived)) : null;
+  const per = peaks && spec.period ? periodMarks(f, peaks.tools, spec.period.channel, (d) => spec.period!.exact(d.params, d.derived)) : null;
+  const hair = crosshair(f);
   let last: PlotData | null = null;
-  let fy = 1;
+  let fy = 1, unit = spec.y.unit;
   return {
     id: spec.id,
     root: f.root,
@@ -42,11 +57,18 @@ export function timePlot(container: HTMLElement, spec: TimePlotSpec): PlotView {
       const t = sampled.t;
       const uv = unitView(spec.series[0]?.channel ?? '', spec.y.unit, data.units ?? SI_UNITS);
       fy = uv.factor;
+      unit = uv.unit;
       const ref = spec.refLines?.(data.params) ?? [];
       const all: number[] = ref.map((r) => r.y * fy);
-      for (const s of spec.series) for (const v of sampled.values[s.channel]) all.push(v * fy);
-      f.layout([data.traj.t0, Math.max(data.traj.tEnd, data.traj.t0 + 1e-9)], extent(all), spec.series.map((s, i) => ({ label: s.label, style: seriesStyle(i) })), { y: uv.unit });
+      const ghosts = data.ghosts ?? [];
+      for (const sd of [sampled, ...ghosts.map((g) => g.sampled)]) for (const s of spec.series) for (const v of sd.values[s.channel] ?? []) all.push(v * fy);
+      f.layout([data.traj.t0, Math.max(data.traj.tEnd, data.traj.t0 + 1e-9)], extent(all), spec.series.map((s, i) => ({ label: s.label, style: seriesStyle(i) })), { y: uv.unit }, ghostFooter(ghosts));
       spec.series.forEach((s, i) => paths[i].setAttribute('d', linePath(t, sampled.values[s.channel], f.x, f.y, 1, fy)));
+      ghostsG.replaceChildren();
+      ghosts.forEach((g, gi) => spec.series.forEach((s, i) => {
+        const v = g.sampled.values[s.channel];
+        if (v) ghostPath(ghostsG, linePath(g.sampled.t, v, f.x, f.y, 1, fy), seriesStyle(i), gi);
+      }));
       refs.replaceChildren();
       for (const r of ref) {
         svgEl('line', { class: 'ref-line', x1: f.x.range()[0], x2: f.x.range()[1], y1: f.y(r.y * fy), y2: f.y(r.y * fy) }, refs);
@@ -54,6 +76,25 @@ export function timePlot(container: HTMLElement, spec: TimePlotSpec): PlotView {
         lt.textContent = r.label;
       }
       peaks?.update(data, fy);
+      settling?.update(data, fy);
+      env?.update(data, fy, unit);
+      per?.update(data);
+      hair.hide();
+    },
+    crosshair(at) {
+      if (at === null || !last) { hair.hide(); return; }
+      const d = last, u = unit;
+      const rows = spec.series.map((s, i) => ({ label: s.label, color: seriesStyle(i).color, value: d.traj.at(at)[s.channel] * fy, unit: u, channel: s.channel, ring: true }));
+      (d.ghosts ?? []).forEach((g, gi) => {
+        if (at > g.traj.tReached) return;
+        const fr = g.traj.at(at);
+        spec.series.forEach((s, i) => { if (s.channel in fr) rows.push({ label: `run ${gi + 1} ${s.label}`, color: seriesStyle(i).color, value: fr[s.channel] * fy, unit: u, channel: `run${gi + 1}:${s.channel}`, ring: true }); });
+      });
+      // The marked peak nearest the time read, when the peaks are shown.
+      const pk = peaks?.shown() ?? [];
+      let k = -1;
+      pk.forEach((p, i) => { if (k < 0 || Math.abs(p.t - at) < Math.abs(pk[k].t - at)) k = i; });
+      hair.show(at, rows, k < 0 ? [] : [`peak ${k + 1}: ${formatValue(pk[k].value * fy, 5)}${u ? ` ${u}` : ''} at t = ${formatValue(pk[k].t, 5)} s`]);
     },
     cursor(frame) {
       const x = f.x(frame.t);

@@ -5,6 +5,7 @@ import type { PageState } from '../core/query.ts';
 import type { Frame, Trajectory } from '../core/trajectory.ts';
 import type { PlotView } from '../plots/plot-view.ts';
 import type { Stage } from '../scene/stage.ts';
+import type { Ghost } from '../plots/ghost-lines.ts';
 
 export interface ShellContext {
   model: DemoModel;
@@ -19,6 +20,8 @@ export interface ShellContext {
   derived(): Derived;
   traj(): Trajectory;
   playing(): boolean;
+  /** The kept runs (solved, labelled against the current parameters). */
+  ghosts(): readonly Ghost[];
   plots: readonly PlotView[];
   stage: Stage;
   setParams(p: Params): string[];

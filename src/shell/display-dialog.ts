@@ -1,4 +1,4 @@
-/** The "Display" dialog: theme and display units. Neither changes a parameter key or value. */
+/** The "Display" dialog: theme, display units and gridlines. None changes a parameter key or value. */
 import { msg } from '../core/i18n/messages.ts';
 import { h, uid } from '../dom/html.ts';
 import { dialog } from '../ui/dialog.ts';
@@ -8,6 +8,7 @@ import type { DisplayUnits } from '../core/display-units.ts';
 export interface DisplaySettings {
   theme: Theme;
   units: DisplayUnits;
+  grid: boolean;
 }
 
 function choice<T extends string>(legend: string, name: string, options: readonly [T, string][], value: T, onChange: (v: T) => void): HTMLFieldSetElement {
@@ -32,6 +33,7 @@ export function displayDialog(get: () => DisplaySettings, set: (s: DisplaySettin
       choice(msg.angles, 'angle', [['rad', msg.radians], ['deg', msg.degrees]], s.units.angle, (angle) => set({ ...get(), units: { ...get().units, angle } })),
       choice(msg.frequencies, 'freq', [['rad/s', 'rad/s'], ['Hz', 'Hz']], s.units.freq, (freq) => set({ ...get(), units: { ...get().units, freq } })),
       choice(msg.damping, 'damping', [['ratio', msg.dampingRatio], ['percent', msg.percentCritical]], s.units.damping, (damping) => set({ ...get(), units: { ...get().units, damping } })),
+      choice(msg.gridlines, 'grid', [['0', msg.gridOff], ['1', msg.gridOn]], s.grid ? '1' : '0', (g) => set({ ...get(), grid: g === '1' })),
       h('p', { class: 'dialog-note' }, msg.unitsNote),
     );
   };

@@ -40,7 +40,13 @@ export function exportDialog(ctx: ShellContext): { open(): void } {
         const dt = csvStep(tr.tEnd);
         const s = sampleGrid(tr, dt);
         const truncation = tr.truncated ? { reason: tr.truncated, tReached: tr.tReached } : null;
-        download(new Blob([exportCsv(model, ctx.params(), s.t, s.series, truncation)], { type: 'text/csv' }), `${base()}.csv`);
+        // Kept runs on the same grid (empty past the time a run was solved to).
+        const kept = ctx.ghosts().map((g, i) => {
+          const series: Record<string, number[]> = {};
+          for (const c of g.traj.channels) series[c] = s.t.map((ti) => (ti <= g.traj.tReached ? g.traj.at(ti)[c] : NaN));
+          return { name: `run ${i + 1}`, params: g.params, series };
+        });
+        download(new Blob([exportCsv(model, ctx.params(), s.t, s.series, truncation, kept)], { type: 'text/csv' }), `${base()}.csv`);
         note.textContent = msg.savedRows(s.t.length, dt) + (truncation ? ` ${msg.savedTruncated}` : '');
       });
       list.append(h('li', {}, b));

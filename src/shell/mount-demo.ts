@@ -36,6 +36,9 @@ import { recompute, redrawPlots, showFrame, type BoundViews, type Solved } from 
 import { reportedFrame, type DemoHandle } from './demo-handle.ts';
 import { installDragHandles, type DragHost } from './drag-handles.ts';
 import { installPlotScrub } from './plot-scrub.ts';
+import { installPlotCrosshair } from './plot-crosshair.ts';
+import { keptRuns } from './kept-runs.ts';
+import { h } from '../dom/html.ts';
 
 export type { DemoHandle } from './demo-handle.ts';
 
@@ -54,7 +57,9 @@ export function mountDemo(view: AnyView): DemoHandle {
   root.classList.toggle('no-controls', parsed.state.hideControls);
   let theme: Theme = themeOf(parsed.state.options.theme);
   let units: DisplayUnits = unitsFromOptions(parsed.state.options);
+  let grid = parsed.state.options.grid === '1';
   applyTheme(theme);
+  root.classList.toggle('show-grid', grid);
   const notices = noticesArea(need('notices'));
   notices.set('url', parsed.notices);
 
@@ -79,6 +84,14 @@ export function mountDemo(view: AnyView): DemoHandle {
   buildControls();
   const stage = createStage(need('scene'), view.scene.width, view.scene.height, view.scene.label);
   const plots = buildPlots(need('plots'), view.plots);
+  // Kept runs: solved once here, redrawn with the plots, carried in the URL (`keep`).
+  const keptBar = h('div', { class: 'kept-bar', role: 'group', 'aria-label': 'Kept runs' });
+  need('plots').before(keptBar);
+  const kept = keptRuns(model, keptBar, parsed.state.kept ?? [], () => store.params(), (runs) => {
+    store.update({ kept: runs.length ? runs : undefined });
+    redrawPlots(views, params(), solved);
+    writeState();
+  });
   const readoutsBox = need('readouts');
   let ro!: Readouts;
   const buildReadouts = (): void => { ro = readoutsView(model.derived, units); readoutsBox.replaceChildren(ro.el); };
@@ -108,6 +121,7 @@ export function mountDemo(view: AnyView): DemoHandle {
     controls: () => panel,
     notices,
     units: () => units,
+    ghosts: (p) => kept.ghosts(p),
     showClock: (t, tEnd) => bar.show(t, tEnd, clock.playing()),
     setRange: (tEnd) => bar.setRange(tEnd),
     setRate: (p, d) => bar.setRate(view.playbackRate?.(p, d) ?? 1),
@@ -177,6 +191,7 @@ export function mountDemo(view: AnyView): DemoHandle {
   const refreshHandles = (): void => { for (const r of refreshers) r(); };
   store.subscribe((_, changed) => { if (changed.has('params')) refreshHandles(); });
   installPlotScrub(plots, (nt) => { clock.pause(); showTime(nt); });
+  installPlotCrosshair(plots);
   if (parsed.state.t !== null && parsed.state.t > solved.traj.tReached) {
     notices.set('url', [...parsed.notices, msg.timeClamped(parsed.state.t, solved.traj.tReached)]);
   }
@@ -188,16 +203,19 @@ export function mountDemo(view: AnyView): DemoHandle {
     lock: () => store.get().lock,
     t: () => solved.t, frame: () => solved.frame, derived: () => solved.derived,
     traj: () => solved.traj, playing: () => clock.playing(),
+    ghosts: () => kept.ghosts(params()),
     setParams: (p) => setNow(p),
     setTime: (nt) => { scheduler.flush(); clock.pause(); showTime(nt); },
     play: (on) => { scheduler.flush(); if (on) clock.play(); else clock.pause(); showClock(); },
     status: (msg) => { need('status').textContent = msg; },
     refresh: () => { buildControls(); buildReadouts(); solved = recompute(model, views, params(), solved.t); },
   };
-  const display = displayDialog(() => ({ theme, units }), (s) => {
+  const display = displayDialog(() => ({ theme, units, grid }), (s) => {
     theme = s.theme;
     units = s.units;
+    grid = s.grid;
     applyTheme(theme);
+    root.classList.toggle('show-grid', grid);
     store.update({ options: withDisplayOptions(store.get().options, s) });
     ctx.refresh();
     refreshHandles();

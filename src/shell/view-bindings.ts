@@ -14,6 +14,7 @@ import type { Readouts } from '../ui/readouts.ts';
 import type { ControlsPanel } from '../ui/controls-panel.ts';
 import type { Notices } from '../ui/notices.ts';
 import type { PanelInstance } from './panel.ts';
+import type { Ghost } from '../plots/ghost-lines.ts';
 
 export interface BoundViews {
   scene: SceneUpdate;
@@ -24,6 +25,8 @@ export interface BoundViews {
   controls(): ControlsPanel;
   notices: Notices;
   units(): DisplayUnits;
+  /** The kept runs, labelled against these parameters. */
+  ghosts(p: Params): readonly Ghost[];
   /** The transport's range and time display. */
   showClock(t: number, tEnd: number): void;
   setRange(tEnd: number): void;
@@ -73,7 +76,8 @@ export function recompute(model: AnyDemo, v: BoundViews, p: Params, t: number): 
 }
 
 export function redrawPlots(v: BoundViews, p: Params, s: Solved): void {
-  for (const plot of v.plots) plot.update({ params: p, derived: s.derived, traj: s.traj, sampled: s.sampled, units: v.units() });
+  const ghosts = v.ghosts(p);
+  for (const plot of v.plots) plot.update({ params: p, derived: s.derived, traj: s.traj, sampled: s.sampled, units: v.units(), ghosts });
   for (const plot of v.plots) plot.cursor(s.frame);
   for (const tb of v.tables) tb.refresh();
 }

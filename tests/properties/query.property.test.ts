@@ -14,7 +14,7 @@ import type { DemoModel } from '../../src/core/demo-model.ts';
 import { anyString, queryFor } from './hostile.ts';
 import { check, runs, TIMEOUT } from './config.ts';
 
-const OPTION_KEYS = ['theme', 'angle', 'freq', 'damping', 'fuzz', 'play'] as const;
+const OPTION_KEYS = ['theme', 'angle', 'freq', 'damping', 'fuzz', 'play', 'grid'] as const;
 
 function checkState(model: DemoModel, state: PageState, notices: unknown): void {
   expect(Array.isArray(notices) && notices.every((n) => typeof n === 'string')).toBe(true);
@@ -30,6 +30,8 @@ function checkState(model: DemoModel, state: PageState, notices: unknown): void 
     expect(rec.notices, 'reconcile has nothing left to change').toEqual([]);
     expect(rec.params).toEqual(state.params);
   }
+  // Every kept run (a ghost) is a complete, valid parameter set.
+  for (const run of state.kept ?? []) for (const d of model.params) expect(checkValue(d, run[d.key]).ok, `kept ${d.key}`).toBe(true);
   expect(state.t === null || (typeof state.t === 'number' && Number.isFinite(state.t) && state.t >= 0)).toBe(true);
   for (const k of state.lock) expect(model.params.map((d) => d.key)).toContain(k);
   for (const [k, v] of Object.entries(state.options)) {

@@ -11,6 +11,7 @@ import { formatValue } from '../../core/format.ts';
 import { springDamperBlock } from '../shared/spring-damper-block-scene.ts';
 import { transmissibility } from '../../models/base-excitation.ts';
 import { base } from './definition.ts';
+import { naturalFrequency } from '../../models/oscillator.ts';
 import { baseDisplayAmplitude } from './display-amplitude.ts';
 import { phaseCurves, rRange, transmissibilityCurves } from './response-curves.ts';
 
@@ -44,6 +45,8 @@ export const baseView = defineView({
     {
       kind: 'time', id: 'xz', title: 'Mass and base', y: { label: 'Displacement', unit: 'm' },
       series: [{ channel: 'x', label: 'x mass' }, { channel: 'z', label: 'z base' }],
+      // A base that does not move (Z = 0) leaves a free run.
+      envelope: (p) => (p.Z === 0 ? { x0: p.x0, v0: p.v0, wn: naturalFrequency(p.k, p.m), zeta: p.zeta } : null),
     },
     {
       kind: 'time', id: 'w', title: 'Spring stretch', y: { label: 'w = x − z', unit: 'm' },

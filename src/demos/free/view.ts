@@ -16,7 +16,10 @@ export const freeView = defineView({
     showDashpot: (p) => p.zeta > 0,
   }),
   plots: [
-    { kind: 'time', id: 'x', title: 'Displacement', y: { label: 'x', unit: 'm' }, series: [{ channel: 'x', label: 'x(t)' }] },
+    {
+      kind: 'time', id: 'x', title: 'Displacement', y: { label: 'x', unit: 'm' }, series: [{ channel: 'x', label: 'x(t)' }],
+      envelope: (p) => ({ x0: p.x0, v0: p.v0, wn: naturalFrequency(p.k, p.m), zeta: p.zeta }),
+    },
     {
       kind: 'phase', id: 'phase', title: 'Phase portrait',
       x: { label: 'x', unit: 'm', channel: 'x' }, y: { label: 'v', unit: 'm/s', channel: 'v' },

@@ -21,6 +21,8 @@ export const pendulumView = defineView({
     {
       kind: 'time', id: 'theta', title: 'Angle', y: { label: 'θ', unit: 'rad' },
       series: [{ channel: 'theta', label: 'nonlinear' }, { channel: 'thetaLinear', label: 'small-angle' }],
+      // Time the swing between zero crossings of θ against the exact (elliptic-integral) period T.
+      period: { channel: 'theta', exact: (_p, d) => (typeof d.values.T === 'number' ? d.values.T : null) },
     },
     {
       kind: 'curve', id: 'period', title: 'Period T/T₀',
