@@ -1,0 +1,129 @@
+/**
+ * The time plots as instruments (issue 21, and the crosshair of issue 18). Generated over the registry, one page
+ * load per demo: "Keep this run", then a parameter change, leaves a labelled ghost on every time and curve plot
+ * and a `keep` in the URL; the crosshair readout on every time plot shows each series' value at its t, equal to
+ * what `vibrationLab.state()` reports there. Then, on free: the URL round trip (a bad kept run gets a notice and
+ * is dropped), the gridlines setting, and the settling time at its closed form (critical damping, Lambert W); on
+ * the pendulum: the measured period at five amplitudes within 1e-4 of the exact T. Over http; the free checks
+ * also from disk (file://).
+ */
+import type { Page } from '@playwright/test';
+import { test, expect, openDemo, settledQuery } from './fixtures.ts';
+import { demos } from '../../src/demos/registry.ts';
+import type { NumberParam } from '../../src/core/param.ts';
+
+/** A value inside the slider range, away from the default: what a student might set next. */
+function nextValue(d: NumberParam): number {
+  const [a, b] = d.slider;
+  let v = a + 0.3 * (b - a);
+  if (Math.abs(v - d.default) < 1e-9 * Math.max(1, Math.abs(b - a))) v = a + 0.6 * (b - a);
+  return d.integer ? Math.round(v) : Number(v.toPrecision(4));
+}
+
+/** Hover a time plot at a share of its width; the crosshair's t and its rows (channel → value). */
+async function readCrosshair(page: Page, id: string, share: number): Promise<{ t: number; rows: Record<string, number> }> {
+  const svg = page.locator(`[data-plot="${id}"] svg`);
+  await svg.scrollIntoViewIfNeeded();
+  const b = (await svg.boundingBox())!;
+  await page.mouse.move(b.x + 62 + (b.width - 76) * share, b.y + 100);
+  const box = page.locator(`[data-plot="${id}"] .crosshair-readout`);
+  await expect(box).toBeVisible();
+  return box.evaluate((el) => ({
+    t: Number(el.querySelector<HTMLElement>('.crosshair-t')!.dataset.value),
+    rows: Object.fromEntries([...el.querySelectorAll<HTMLElement>('[data-channel]')].map((r) => [r.dataset.channel!, Number(r.dataset.value)])),
+  }));
+}
+
+for (const model of demos) {
+  const changed = model.params.find((d): d is NumberParam => d.kind === 'number' && d.key !== 'tEnd' && !d.integer);
+  test(`${model.id}: a kept run survives a parameter change, and the crosshair reads every series`, async ({ page, log }) => {
+    void log;
+    await openDemo(page, model.id);
+    await page.click('[data-action="keep-run"]');
+    expect(changed, 'a number parameter to change').toBeTruthy();
+    await page.evaluate(([k, v]) => window.vibrationLab!.setParams({ [k]: v }), [changed!.key, nextValue(changed!)] as const);
+    // The page's plots (#plots); a demo panel's own extra plots (forced's transient and log-M) are not covered.
+    const kinds = await page.evaluate(() => [...document.querySelectorAll<HTMLElement>('#plots [data-plot]')].map((f) => ({
+      id: f.dataset.plot!, ghosts: f.querySelectorAll('.ghosts .ghost').length, footer: f.querySelector('.plot-footer .legend-label')?.textContent ?? null,
+      time: !!f.querySelector('.plot-tools'), phase: !f.querySelector('.ghosts'),
+    })));
+    for (const k of kinds.filter((x) => !x.phase)) {
+      expect(k.ghosts, `${k.id}: ghost curves`).toBeGreaterThan(0);
+      expect(k.footer, `${k.id}: the kept run's label`).toMatch(/^run 1: .+ = /);
+      expect(k.footer).not.toContain('the same parameters');
+    }
+    expect((await settledQuery(page)).getAll('keep')).toHaveLength(1);
+    for (const k of kinds.filter((x) => x.time)) {
+      const r = await readCrosshair(page, k.id, 0.43);
+      expect(Object.keys(r.rows).some((c) => c.startsWith('run1:')), `${k.id}: the kept run is read too`).toBe(true);
+      await page.evaluate((t) => window.vibrationLab!.setTime(t), r.t);
+      const s = await page.evaluate(() => window.vibrationLab!.state());
+      expect(s.t).toBe(r.t);
+      for (const [c, v] of Object.entries(r.rows)) if (!c.startsWith('run')) expect(v, `${k.id}: ${c} at t = ${r.t}`).toBe(s.frame[c]);
+    }
+  });
+}
+
+/** W₋₁(z), −1/e < z < 0, by Halley's iteration. */
+function lambertWm1(z: number): number {
+  let w = Math.log(-z) - Math.log(-Math.log(-z));
+  for (let i = 0; i < 50; i++) {
+    const ew = Math.exp(w), f = w * ew - z;
+    w -= f / (ew * (w + 1) - ((w + 2) * f) / (2 * w + 2));
+  }
+  return w;
+}
+
+test('free: kept runs through the link, gridlines, and the settling time at its closed form', async ({ page, log }) => {
+  void log;
+  await openDemo(page, 'free', 't=0&keep=k:abc&keep=zeta:0.3');
+  await expect(page.locator('#notices')).toContainText('kept run 1 is dropped');
+  await expect(page.locator('[data-plot="x"] .plot-footer .legend-label')).toHaveText(['run 1: ζ = 0.3']);
+  await page.click('[data-action="keep-run"]');
+  await page.evaluate(() => window.vibrationLab!.setParams({ zeta: 1, x0: 0.05, v0: 0 }));
+  const q = await settledQuery(page);
+  expect(q.getAll('keep')).toEqual(['zeta:0.3', '']);
+  // The round trip: a fresh load of that link solves both kept runs again from their parameters.
+  await openDemo(page, 'free', q.toString());
+  await expect(page.locator('[data-plot="x"] .plot-footer .legend-label')).toHaveText(['run 1: ζ = 0.3', 'run 2: ζ = 0.05']);
+  await expect(page.locator('#notices')).not.toContainText('kept run');
+  // Gridlines: off by default, on from the Display dialog, in the link.
+  const shown = (): Promise<string[]> => page.locator('[data-plot="x"] .grid-line').evaluateAll((ls) => [...new Set(ls.map((l) => getComputedStyle(l).display))]);
+  expect(await page.locator('[data-plot="x"] .grid-line').count()).toBeGreaterThan(4);
+  expect(await shown()).toEqual(['none']);
+  await page.click('[data-action="display"]');
+  await page.check('input[data-setting="grid"][value="1"]');
+  await expect.poll(shown).toEqual(['inline']);
+  expect((await settledQuery(page)).get('grid')).toBe('1');
+  await page.keyboard.press('Escape');
+  // Settling at ζ = 1 from rest: x = x0 (1 + ωn t) e^{−ωn t}, so ωn t_s = −1 − W₋₁(−ε/e).
+  await page.click('[data-plot="x"] [data-tool="settling"]');
+  const wn = Math.sqrt(200 / 5);
+  for (const pct of [1, 5]) {
+    await page.fill('[data-plot="x"] .settling-band', String(pct));
+    await page.press('[data-plot="x"] .settling-band', 'Enter');
+    const exact = (-1 - lambertWm1(-(pct / 100) / Math.E)) / wn;
+    await expect.poll(async () => Number(await page.locator('[data-plot="x"] .settling-readout').getAttribute('data-t'))).toBeCloseTo(exact, 6);
+  }
+  await page.fill('[data-plot="x"] .settling-band', '0,5%');
+  await page.press('[data-plot="x"] .settling-band', 'Enter');
+  await expect(page.locator('[data-plot="x"] .settling-readout')).toContainText('is not a share');
+  await expect(page.locator('[data-plot="x"] .settling-band')).toHaveAttribute('aria-invalid', 'true');
+  await page.click('[data-action="clear-runs"]');
+  await expect(page.locator('[data-plot="x"] .ghost')).toHaveCount(0);
+  expect((await settledQuery(page)).getAll('keep')).toEqual([]);
+});
+
+test('pendulum: the period timed between zero crossings is the exact T at five amplitudes', async ({ page, log }) => {
+  void log;
+  await openDemo(page, 'pendulum', 't=0&tEnd=30');
+  await page.click('[data-plot="theta"] [data-tool="period"]');
+  const out = page.locator('[data-plot="theta"] .period-readout');
+  for (const deg of [5, 30, 60, 120, 170]) {
+    await page.evaluate((th) => window.vibrationLab!.setParams({ theta0: th, omega0: 0 }), (deg * Math.PI) / 180);
+    const T = await page.evaluate(() => window.vibrationLab!.state().derived.values.T as number);
+    await expect.poll(async () => Math.abs(Number(await out.getAttribute('data-period')) - T) / T, `θ0 = ${deg}°`).toBeLessThan(1e-4);
+  }
+  await page.evaluate(() => window.vibrationLab!.setParams({ theta0: 0.5, tEnd: 1 }));
+  await expect(out).toContainText('fewer than two');
+});
