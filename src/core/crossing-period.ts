@@ -5,7 +5,7 @@
  * as a crossing in the direction the channel leaves it.
  */
 import type { Trajectory } from './trajectory.ts';
-import { rootOn } from './settling.ts';
+import { rootOn } from './refine.ts';
 
 export interface CrossingPeriod {
   /** The crossings used (s), all in the first crossing's direction. */

@@ -9,22 +9,9 @@
  * resolution of t (the value's error is second order in that of t).
  */
 import type { Trajectory } from './trajectory.ts';
+import { maxOn as refineMax } from './refine.ts';
 
 export interface Peak { t: number; value: number }
-
-const GOLD = (Math.sqrt(5) - 1) / 2;
-
-/** The maximum of g on [a, b], by golden-section search (g unimodal there). */
-function refineMax(g: (t: number) => number, a: number, b: number): Peak {
-  let c = b - GOLD * (b - a), d = a + GOLD * (b - a);
-  let gc = g(c), gd = g(d);
-  for (let i = 0; i < 200 && b - a > 4 * Number.EPSILON * Math.max(Math.abs(a), Math.abs(b), 1e-300); i++) {
-    if (gc >= gd) { b = d; d = c; gd = gc; c = b - GOLD * (b - a); gc = g(c); }
-    else { a = c; c = d; gc = gd; d = a + GOLD * (b - a); gd = g(d); }
-  }
-  const t = (a + b) / 2;
-  return { t, value: g(t) };
-}
 
 /** The interior local maxima of a channel over the time solved, at most `max` of them, in time order. */
 export function peaksOf(traj: Trajectory, channel: string, samples = 2000, max = 50): Peak[] {

@@ -8,10 +8,12 @@ import { svgEl } from '../dom/svg.ts';
 import { formatValue } from '../core/format.ts';
 import { envelopeAt, freeEnvelope, type FreeStart } from '../core/envelope.ts';
 import { linePath } from './line-path.ts';
-import type { PlotFrame } from './plot-frame.ts';
+import type { Params } from '../core/param.ts';
 import type { PlotData } from './plot-view.ts';
+import type { PlotTool } from './plot-types.ts';
 
-export function envelopeMarks(f: PlotFrame, tools: HTMLElement, start: (d: PlotData) => FreeStart | null): { update(d: PlotData, fy: number, unit: string): void } {
+/** The tool, given the run's start, ωn and ζ for these parameters (null where the run is not a free one). */
+export const envelopeTool = <P extends Params>(start: (p: P) => FreeStart | null): PlotTool => (f, tools) => {
   const g = svgEl('g', { class: 'envelope' }, f.marks);
   const toggle = h('button', { type: 'button', class: 'btn btn-small plot-tool', 'aria-pressed': 'false', 'data-tool': 'envelope' }, 'Envelope');
   const out = h('output', { class: 'envelope-readout', 'aria-live': 'polite' });
@@ -20,7 +22,8 @@ export function envelopeMarks(f: PlotFrame, tools: HTMLElement, start: (d: PlotD
   const draw = (): void => {
     g.replaceChildren();
     out.textContent = '';
-    const e = last ? freeEnvelope(start(last[0]) ?? { x0: 0, v0: 0, wn: 0, zeta: 0 }) : null;
+    const s = last && start(last[0].params as P);
+    const e = s ? freeEnvelope(s) : null;
     toggle.hidden = !e;
     if (!on || !e || !last) return;
     const [d, fy, unit] = last, t0 = d.traj.t0, t1 = d.traj.tReached, n = 240;
@@ -31,4 +34,4 @@ export function envelopeMarks(f: PlotFrame, tools: HTMLElement, start: (d: PlotD
   };
   toggle.addEventListener('click', () => { on = !on; toggle.setAttribute('aria-pressed', String(on)); draw(); });
   return { update(d, fy, unit) { last = [d, fy, unit]; draw(); } };
-}
+};

@@ -7,10 +7,12 @@ import { h } from '../dom/html.ts';
 import { svgEl } from '../dom/svg.ts';
 import { formatValue } from '../core/format.ts';
 import { crossingPeriod } from '../core/crossing-period.ts';
-import type { PlotFrame } from './plot-frame.ts';
+import type { Derived } from '../core/demo-model.ts';
 import type { PlotData } from './plot-view.ts';
+import type { PlotTool } from './plot-types.ts';
 
-export function periodMarks(f: PlotFrame, tools: HTMLElement, channel: string, expected: (d: PlotData) => number | null): { update(d: PlotData): void } {
+/** The tool for `channel`, against the exact period the derived values give (null: none for this motion). */
+export const periodTool = (channel: string, expected: (d: Derived) => number | null): PlotTool => (f, tools) => {
   const g = svgEl('g', { class: 'period-marks' }, f.overlay);
   const toggle = h('button', { type: 'button', class: 'btn btn-small plot-tool', 'aria-pressed': 'false', 'data-tool': 'period' }, 'Period');
   const out = h('output', { class: 'period-readout', 'aria-live': 'polite' });
@@ -21,7 +23,7 @@ export function periodMarks(f: PlotFrame, tools: HTMLElement, channel: string, e
     out.textContent = '';
     delete out.dataset.period;
     if (!on || !last) return;
-    const T = expected(last);
+    const T = expected(last.derived);
     const span = last.traj.tReached - last.traj.t0;
     const c = crossingPeriod(last.traj, channel, Math.max(4000, Math.min(400000, T && T > 0 ? Math.ceil((span / T) * 40) : 4000)));
     const y = f.y(0);
@@ -40,4 +42,4 @@ export function periodMarks(f: PlotFrame, tools: HTMLElement, channel: string, e
   };
   toggle.addEventListener('click', () => { on = !on; toggle.setAttribute('aria-pressed', String(on)); draw(); });
   return { update(d) { last = d; if (on) draw(); } };
-}
+};

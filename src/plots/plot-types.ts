@@ -3,7 +3,14 @@ import type { Params } from '../core/param.ts';
 import type { Derived, DerivedValues } from '../core/demo-model.ts';
 import type { AxisSpec } from './plot-frame.ts';
 import type { SeriesStyle } from './series-style.ts';
-import type { FreeStart } from '../core/envelope.ts';
+import type { PlotFrame } from './plot-frame.ts';
+import type { PlotData } from './plot-view.ts';
+
+/**
+ * A reading tool under a time plot beyond the shared ones (the envelope, a measured period): built once into the
+ * plot's tool row, told about every redraw. A demo lists the ones that apply to it, so a page ships only those.
+ */
+export type PlotTool = (f: PlotFrame, tools: HTMLElement) => { update(d: PlotData, fy: number, unit: string): void };
 
 export interface TimeSeriesSpec {
   channel: string;
@@ -18,13 +25,8 @@ export interface TimePlotSpec<P extends Params = Params> {
   series: readonly TimeSeriesSpec[];
   /** Horizontal reference lines, e.g. the static response u = 1. */
   refLines?: (p: P) => { y: number; label: string }[];
-  /**
-   * Where the first series is a damped free run (no forcing), its start and ωn, ζ: the plot offers the envelope
-   * ±A e^(−ζωn t) when 0 < ζ < 1. null (or absent) where it does not apply.
-   */
-  envelope?: (p: P, d: Derived) => FreeStart | null;
-  /** A period to measure between zero crossings of `channel`, against the exact one (null: none exists). */
-  period?: { channel: string; exact: (p: P, d: Derived) => number | null };
+  /** More reading tools (src/plots/envelope-marks.ts, period-marks.ts). */
+  tools?: readonly PlotTool[];
 }
 
 export interface PhasePlotSpec<P extends Params = Params> {

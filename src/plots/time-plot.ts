@@ -13,9 +13,7 @@ import { unitView, SI_UNITS } from '../core/display-units.ts';
 import { timeRows } from './table-rows.ts';
 import { peakMarks } from './peak-marks.ts';
 import { crosshair } from './crosshair.ts';
-import { envelopeMarks } from './envelope-marks.ts';
 import { settlingMarks } from './settling-marks.ts';
-import { periodMarks } from './period-marks.ts';
 import { ghostFooter, ghostPath } from './ghost-lines.ts';
 import { formatValue } from '../core/format.ts';
 
@@ -43,8 +41,7 @@ export function timePlot(container: HTMLElement, spec: TimePlotSpec): PlotView {
   }) : [];
   const peaks = spec.series.length ? peakMarks(f, spec.series[0].channel) : null;
   const settling = peaks ? settlingMarks(f, peaks.tools, spec.series[0].channel) : null;
-  const env = peaks && spec.envelope ? envelopeMarks(f, peaks.tools, (d) => spec.envelope!(d.params, d.derived)) : null;
-  const per = peaks && spec.period ? periodMarks(f, peaks.tools, spec.period.channel, (d) => spec.period!.exact(d.params, d.derived)) : null;
+  const extra = peaks ? (spec.tools ?? []).map((tool) => tool(f, peaks.tools)) : [];
   const hair = crosshair(f);
   let last: PlotData | null = null;
   let fy = 1, unit = spec.y.unit;
@@ -77,8 +74,7 @@ export function timePlot(container: HTMLElement, spec: TimePlotSpec): PlotView {
       }
       peaks?.update(data, fy);
       settling?.update(data, fy);
-      env?.update(data, fy, unit);
-      per?.update(data);
+      for (const x of extra) x.update(data, fy, unit);
       hair.hide();
     },
     crosshair(at) {

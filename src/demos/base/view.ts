@@ -5,6 +5,7 @@
 import type { DerivedValues, ParamsOfDemo } from '../../core/demo-model.ts';
 import type { Params } from '../../core/param.ts';
 import { defineView } from '../../shell/demo-view.ts';
+import { envelopeTool } from '../../plots/envelope-marks.ts';
 import type { SceneSpec } from '../../scene/scene-spec.ts';
 import { label } from '../../scene/parts.ts';
 import { formatValue } from '../../core/format.ts';
@@ -46,7 +47,7 @@ export const baseView = defineView({
       kind: 'time', id: 'xz', title: 'Mass and base', y: { label: 'Displacement', unit: 'm' },
       series: [{ channel: 'x', label: 'x mass' }, { channel: 'z', label: 'z base' }],
       // A base that does not move (Z = 0) leaves a free run.
-      envelope: (p) => (p.Z === 0 ? { x0: p.x0, v0: p.v0, wn: naturalFrequency(p.k, p.m), zeta: p.zeta } : null),
+      tools: [envelopeTool<P>((p) => (p.Z === 0 ? { x0: p.x0, v0: p.v0, wn: naturalFrequency(p.k, p.m), zeta: p.zeta } : null))],
     },
     {
       kind: 'time', id: 'w', title: 'Spring stretch', y: { label: 'w = x − z', unit: 'm' },

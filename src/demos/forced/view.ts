@@ -9,6 +9,7 @@ import type { ParamsOfDemo } from '../../core/demo-model.ts';
 import type { ForcedDerivedValues } from '../../models/harmonic-force-derived.ts';
 import type { Marker } from '../../plots/plot-types.ts';
 import { defineView } from '../../shell/demo-view.ts';
+import { envelopeTool } from '../../plots/envelope-marks.ts';
 import { formatValue } from '../../core/format.ts';
 import { forced } from './definition.ts';
 import { naturalFrequency } from '../../models/oscillator.ts';
@@ -32,8 +33,8 @@ export const forcedView = defineView<P, D>({
       kind: 'time', id: 'x', title: 'Displacement', y: { label: 'x, xs', unit: 'm' },
       series: [{ channel: 'x', label: 'x' }, { channel: 'xs', label: 'xs steady' }],
       // With no force (F0 = 0, or an unbalance that is not there or not spinning) x is a free run.
-      envelope: (p) => (p.excitation === 'force' ? p.F0 === 0 : p.me === 0 || p.e === 0 || p.r === 0)
-        ? { x0: p.x0, v0: p.v0, wn: naturalFrequency(p.k, p.m), zeta: p.zeta } : null,
+      tools: [envelopeTool<P>((p) => ((p.excitation === 'force' ? p.F0 === 0 : p.me === 0 || p.e === 0 || p.r === 0)
+        ? { x0: p.x0, v0: p.v0, wn: naturalFrequency(p.k, p.m), zeta: p.zeta } : null))],
     },
     {
       kind: 'time', id: 'F', title: 'Applied force', y: { label: 'F', unit: 'N' },

@@ -1,6 +1,7 @@
 /** `free`: the scene (wall, spring, dashpot, block) and plots (x(t) and the phase portrait). */
 import type { ParamsOfDemo } from '../../core/demo-model.ts';
 import { defineView } from '../../shell/demo-view.ts';
+import { envelopeTool } from '../../plots/envelope-marks.ts';
 import { freeResponseSize, naturalFrequency } from '../../models/oscillator.ts';
 import { free } from './definition.ts';
 import { springDamperBlock } from '../shared/spring-damper-block-scene.ts';
@@ -18,7 +19,7 @@ export const freeView = defineView({
   plots: [
     {
       kind: 'time', id: 'x', title: 'Displacement', y: { label: 'x', unit: 'm' }, series: [{ channel: 'x', label: 'x(t)' }],
-      envelope: (p) => ({ x0: p.x0, v0: p.v0, wn: naturalFrequency(p.k, p.m), zeta: p.zeta }),
+      tools: [envelopeTool<P>((p) => ({ x0: p.x0, v0: p.v0, wn: naturalFrequency(p.k, p.m), zeta: p.zeta }))],
     },
     {
       kind: 'phase', id: 'phase', title: 'Phase portrait',

@@ -4,6 +4,7 @@
  */
 import './style.css';
 import { defineView } from '../../shell/demo-view.ts';
+import { periodTool } from '../../plots/period-marks.ts';
 import { formatValue } from '../../core/format.ts';
 import { pendulumScene } from './scene.ts';
 import { separatrixOmega } from '../../models/pendulum.ts';
@@ -22,7 +23,7 @@ export const pendulumView = defineView({
       kind: 'time', id: 'theta', title: 'Angle', y: { label: 'θ', unit: 'rad' },
       series: [{ channel: 'theta', label: 'nonlinear' }, { channel: 'thetaLinear', label: 'small-angle' }],
       // Time the swing between zero crossings of θ against the exact (elliptic-integral) period T.
-      period: { channel: 'theta', exact: (_p, d) => (typeof d.values.T === 'number' ? d.values.T : null) },
+      tools: [periodTool('theta', (d) => (typeof d.values.T === 'number' ? d.values.T : null))],
     },
     {
       kind: 'curve', id: 'period', title: 'Period T/T₀',
