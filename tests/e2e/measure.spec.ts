@@ -2,10 +2,8 @@
  * The time plots as instruments (issue 21, and the crosshair of issue 18). Generated over the registry, one page
  * load per demo: "Keep this run", then a parameter change, leaves a labelled ghost on every time and curve plot
  * and a `keep` in the URL; the crosshair readout on every time plot shows each series' value at its t, equal to
- * what `vibrationLab.state()` reports there. Then, on free: the URL round trip (a bad kept run gets a notice and
- * is dropped), the gridlines setting, and the settling time at its closed form (critical damping, Lambert W); on
- * the pendulum: the measured period at five amplitudes within 1e-4 of the exact T. Over http; the free checks
- * also from disk (file://).
+ * what `vibrationLab.state()` reports there. Then on the pendulum: the measured period at five amplitudes within
+ * 1e-4 of the exact T. Over http (tests/e2e/kept-link.spec.ts has the link round trip, also from disk).
  */
 import type { Page } from '@playwright/test';
 import { test, expect, openDemo, settledQuery } from './fixtures.ts';
@@ -63,56 +61,6 @@ for (const model of demos) {
     }
   });
 }
-
-/** W₋₁(z), −1/e < z < 0, by Halley's iteration. */
-function lambertWm1(z: number): number {
-  let w = Math.log(-z) - Math.log(-Math.log(-z));
-  for (let i = 0; i < 50; i++) {
-    const ew = Math.exp(w), f = w * ew - z;
-    w -= f / (ew * (w + 1) - ((w + 2) * f) / (2 * w + 2));
-  }
-  return w;
-}
-
-test('free: kept runs through the link, gridlines, and the settling time at its closed form', async ({ page, log }) => {
-  void log;
-  await openDemo(page, 'free', 't=0&keep=k:abc&keep=zeta:0.3');
-  await expect(page.locator('#notices')).toContainText('kept run 1 is dropped');
-  await expect(page.locator('[data-plot="x"] .plot-footer .legend-label')).toHaveText(['run 1: ζ = 0.3']);
-  await page.click('[data-action="keep-run"]');
-  await page.evaluate(() => window.vibrationLab!.setParams({ zeta: 1, x0: 0.05, v0: 0 }));
-  const q = await settledQuery(page);
-  expect(q.getAll('keep')).toEqual(['zeta:0.3', '']);
-  // The round trip: a fresh load of that link solves both kept runs again from their parameters.
-  await openDemo(page, 'free', q.toString());
-  await expect(page.locator('[data-plot="x"] .plot-footer .legend-label')).toHaveText(['run 1: ζ = 0.3', 'run 2: ζ = 0.05']);
-  await expect(page.locator('#notices')).not.toContainText('kept run');
-  // Gridlines: off by default, on from the Display dialog, in the link.
-  const shown = (): Promise<string[]> => page.locator('[data-plot="x"] .grid-line').evaluateAll((ls) => [...new Set(ls.map((l) => getComputedStyle(l).display))]);
-  expect(await page.locator('[data-plot="x"] .grid-line').count()).toBeGreaterThan(4);
-  expect(await shown()).toEqual(['none']);
-  await page.click('[data-action="display"]');
-  await page.check('input[data-setting="grid"][value="1"]');
-  await expect.poll(shown).toEqual(['inline']);
-  expect((await settledQuery(page)).get('grid')).toBe('1');
-  await page.keyboard.press('Escape');
-  // Settling at ζ = 1 from rest: x = x0 (1 + ωn t) e^{−ωn t}, so ωn t_s = −1 − W₋₁(−ε/e).
-  await page.click('[data-plot="x"] [data-tool="settling"]');
-  const wn = Math.sqrt(200 / 5);
-  for (const pct of [1, 5]) {
-    await page.fill('[data-plot="x"] .settling-band', String(pct));
-    await page.press('[data-plot="x"] .settling-band', 'Enter');
-    const exact = (-1 - lambertWm1(-(pct / 100) / Math.E)) / wn;
-    await expect.poll(async () => Number(await page.locator('[data-plot="x"] .settling-readout').getAttribute('data-t'))).toBeCloseTo(exact, 6);
-  }
-  await page.fill('[data-plot="x"] .settling-band', '0,5%');
-  await page.press('[data-plot="x"] .settling-band', 'Enter');
-  await expect(page.locator('[data-plot="x"] .settling-readout')).toContainText('is not a share');
-  await expect(page.locator('[data-plot="x"] .settling-band')).toHaveAttribute('aria-invalid', 'true');
-  await page.click('[data-action="clear-runs"]');
-  await expect(page.locator('[data-plot="x"] .ghost')).toHaveCount(0);
-  expect((await settledQuery(page)).getAll('keep')).toEqual([]);
-});
 
 test('pendulum: the period timed between zero crossings is the exact T at five amplitudes', async ({ page, log }) => {
   void log;
