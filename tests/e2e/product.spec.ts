@@ -2,11 +2,12 @@
  * Generated for every demo page: every product feature used once — display settings (themes, units), exports
  * (CSV, SVG, PNG), copy link, play/pause — with a CSP violation listener that must stay silent, no console error and
  * no request off the page's origin (the `log` fixture), the embed snippet (relative, never a local path), and a
- * slider followed by the URL. It is each page's check from disk (file://, the unzipped build); over http it runs
+ * slider followed by the URL, and the CSV after a slider drag equal to the CLI's output for the same parameters. It is each page's check from disk (file://, the unzipped build); over http it runs
  * for one page only (free), since every other http spec already loads each page at the sub path and the page
  * code is the same either way: what differs from disk is what this spec is for.
  */
-import { test, expect, settledQuery } from './fixtures.ts';
+import { test, expect, settle, settledQuery } from './fixtures.ts';
+import { csvAgainstCli } from './cli-match.ts';
 import { demoPages } from './demo-pages.ts';
 import { JSDOM } from 'jsdom';
 import { readFileSync } from 'node:fs';
@@ -55,6 +56,15 @@ for (const id of demoPages) {
     const text = await page.locator('main').innerText();
     expect(text).not.toMatch(/NaN|Infinity|undefined/);
 
+    // A mouse drag along the first slider: many inputs while it moves, then the settled result (exported below).
+    const first = page.locator('input.slider').first();
+    const sb = (await first.boundingBox())!;
+    await page.mouse.move(sb.x + sb.width * 0.2, sb.y + sb.height / 2);
+    await page.mouse.down();
+    for (let i = 1; i <= 8; i++) await page.mouse.move(sb.x + sb.width * (0.2 + 0.07 * i), sb.y + sb.height / 2);
+    await page.mouse.up();
+    await settle(page);
+
     await page.locator('[data-action="export"]').click();
     // Every demo exports a CSV: a time series, or for the shape demo (beam) its shape over x, as the CLI prints it.
     const csvButton = page.locator('[data-export="csv"]');
@@ -68,6 +78,9 @@ for (const id of demoPages) {
     expect(rows.length).toBeGreaterThan(20);
     for (const r of rows.slice(1, 20)) for (const c of r.slice(0, -2)) expect(Number.isFinite(Number(c))).toBe(true);
     expect(rows.some((r) => r.at(-2) === 'version')).toBe(true);
+    // The settled page is the CLI's result for the same parameters, to 1e-12 of each channel's peak.
+    const params = await page.evaluate(() => window.vibrationLab!.state().params);
+    expect(await csvAgainstCli(id, params, rows)).toEqual([]);
     const svg = await saved(page, () => page.locator('[data-export="svg-scene"]').click());
     const doc = new JSDOM(svg.data.toString('utf8'), { contentType: 'image/svg+xml' }).window.document;
     expect(doc.documentElement.tagName).toBe('svg');
