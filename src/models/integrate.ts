@@ -36,6 +36,12 @@ export interface TimeSystem {
    */
   timeScale?: number;
   maxSteps?: number;
+  /**
+   * How many leading components of y are the motion the step control sees (default: all). The rest are
+   * quadratures riding along (energy dissipated, work done by the forcing): they do not enter the error norm,
+   * nor the step cap's count, so adding them leaves the steps and every number of the motion as they were.
+   */
+  errorComponents?: number;
 }
 
 /**
@@ -87,10 +93,11 @@ export function integrate(sys: TimeSystem, channels: readonly string[], map: Cha
   }
   const bps = sys.breakpoints ?? [];
   const start = Math.max(0, sys.startsAt ?? 0);
-  const cap = sys.maxSteps ?? stepCap(n);
+  const controlled = sys.errorComponents ?? n;
+  const cap = sys.maxSteps ?? stepCap(controlled);
   const sol = start >= sys.tEnd
     ? atRest(sys.y0, sys.tEnd)
-    : restingUntil(start, sys.y0, sys.tEnd, scaledSolve(sys, sys.tEnd - start, { rtol: DEFAULT_RTOL, atol, breakpoints: bps }, cap));
+    : restingUntil(start, sys.y0, sys.tEnd, scaledSolve(sys, sys.tEnd - start, { rtol: DEFAULT_RTOL, atol, breakpoints: bps, errorComponents: controlled }, cap));
   const used = sol.stats.steps + sol.stats.rejected;
   const notice = sol.truncated ? truncationNotice(sol.truncated, sol.tReached, sys, cap, used) : false;
   return fromOde(sol, channels, map, (t) => segmentOf(bps, t - start), notice);

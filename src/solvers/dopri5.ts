@@ -78,7 +78,7 @@ export interface Dopri5Stepper {
 
 /** What a solve holds fixed: the problem, the options and the work arrays. */
 interface Setup {
-  f: Rhs; n: number; t0: number; tEnd: number; span: number;
+  f: Rhs; n: number; nErr: number; t0: number; tEnd: number; span: number;
   rtol: number; atol: Float64Array; maxSteps: number; hMax: number; fixed: number | undefined;
   segBase: number; segEnds: number[];
   store: DenseStore; stats: SolveStats; locator: EventLocator | undefined;
@@ -103,6 +103,10 @@ export function dopri5Stepper(f: Rhs, t0: number, y0: ArrayLike<number>, tEnd: n
   const atol = checkedAtol(opts.atol ?? DEFAULT_ATOL, n);
   const hMax = opts.hMax !== undefined && opts.hMax > 0 ? Math.min(opts.hMax, span) : span;
   const fixed = opts.fixedStep;
+  const nErr = opts.errorComponents ?? n;
+  if (!(Number.isInteger(nErr) && nErr >= Math.min(1, n) && nErr <= n)) {
+    throw new RangeError(`dopri5: errorComponents must be an integer in [${Math.min(1, n)}, ${n}], got ${String(opts.errorComponents)}`);
+  }
   if (fixed !== undefined && !(fixed > 0)) throw new RangeError(`fixedStep must be > 0, got ${fixed}`);
   // The segment index counts the breakpoints ≤ t (as integrate.ts's segmentOf does): breakpoints ≤ t0 only
   // shift it, repeated ones give empty segments that are skipped.
@@ -110,7 +114,7 @@ export function dopri5Stepper(f: Rhs, t0: number, y0: ArrayLike<number>, tEnd: n
   const y = Float64Array.from(y0);
   const arr = (): Float64Array => new Float64Array(n);
   const c: Setup = {
-    f, n, t0, tEnd, span, rtol, atol, maxSteps: opts.maxSteps ?? DEFAULT_MAX_STEPS, hMax, fixed,
+    f, n, nErr, t0, tEnd, span, rtol, atol, maxSteps: opts.maxSteps ?? DEFAULT_MAX_STEPS, hMax, fixed,
     segBase: sorted.filter((b) => b <= t0).length, segEnds: [...sorted.filter((b) => b > t0 && b < tEnd), tEnd],
     store: new DenseStore(n), stats: { steps: 0, rejected: 0, evaluations: 0 }, locator: undefined,
     y, y1: arr(), ys: arr(), sk: arr(), err: arr(), k1: arr(), k2: arr(), k3: arr(), k4: arr(), k5: arr(), k6: arr(), k7: arr(),
@@ -162,7 +166,7 @@ function allFinite(v: Float64Array, n: number): boolean {
  * from and stored back to `st` once per slice): a loop over closure-captured variables ran at half the speed.
  */
 function run(c: Setup, st: Loop, budget: number): void {
-  const { f, n, span, rtol, atol, maxSteps, hMax, fixed, segBase, segEnds, store, stats, locator } = c;
+  const { f, n, nErr, span, rtol, atol, maxSteps, hMax, fixed, segBase, segEnds, store, stats, locator } = c;
   const { y, y1, ys, sk, err, k1, k2, k3, k4, k5, k6, k7 } = c;
   let { t, h, attempts, truncated, event, s, inSegment, seg, tSegEnd, facold, reject, nonFinite, last } = st;
   let done = false;
@@ -183,7 +187,7 @@ function run(c: Setup, st: Loop, budget: number): void {
       tSegEnd = segEnds[s];
       rhs(t, y, k1, seg);
       if (!allFinite(k1, n)) { truncated = `non-finite derivative at t = ${fmt(t)}`; done = true; break; }
-      if (!(h > 0)) h = initialStep(rhs, t, y, k1, tSegEnd - t, hMax, rtol, atol, seg, n);
+      if (!(h > 0)) h = initialStep(rhs, t, y, k1, tSegEnd - t, hMax, rtol, atol, seg, n, nErr);
       facold = 1e-4;
       reject = false;
       nonFinite = false;
@@ -226,7 +230,7 @@ function run(c: Setup, st: Loop, budget: number): void {
         err[i] = h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
         sk[i] = atol[i] + rtol * Math.max(Math.abs(y[i]), Math.abs(y1[i]));
       }
-      const e = weightedRms(n, err, sk);
+      const e = weightedRms(nErr, err, sk);
       if (!Number.isFinite(e) || !allFinite(y1, n) || !allFinite(k7, n)) {
         stats.rejected++;
         nonFinite = true;
@@ -296,18 +300,18 @@ function run(c: Setup, st: Loop, budget: number): void {
  */
 function initialStep(
   f: Rhs, t: number, y: Float64Array, f0: Float64Array, span: number, hMax: number,
-  rtol: number, atol: Float64Array, seg: number, n: number,
+  rtol: number, atol: Float64Array, seg: number, n: number, nErr: number,
 ): number {
   const sk = new Float64Array(n), tmp = new Float64Array(n), f1 = new Float64Array(n);
   for (let i = 0; i < n; i++) sk[i] = atol[i] + rtol * Math.abs(y[i]);
-  const d0 = weightedRms(n, y, sk);
-  const d1 = weightedRms(n, f0, sk);
+  const d0 = weightedRms(nErr, y, sk);
+  const d1 = weightedRms(nErr, f0, sk);
   let h = d0 < 1e-5 || d1 < 1e-5 ? 1e-6 : 0.01 * (d0 / d1);
   h = Math.min(h, hMax, span);
   for (let i = 0; i < n; i++) tmp[i] = y[i] + h * f0[i];
   f(t + h, tmp, f1, seg);
   for (let i = 0; i < n; i++) tmp[i] = (f1[i] - f0[i]) / h;
-  const d2 = weightedRms(n, tmp, sk);
+  const d2 = weightedRms(nErr, tmp, sk);
   const der = Math.max(Math.abs(d2), d1);
   const h1 = der <= 1e-15 ? Math.max(1e-6, h * 1e-3) : Math.pow(0.01 / der, 1 / 5);
   const h0 = Math.min(100 * h, h1, hMax, span);

@@ -29,6 +29,13 @@ export interface OdeOptions {
   fixedStep?: number;
   /** Stop at the first zero crossing of a function of the state (see OdeEvent). */
   event?: OdeEvent;
+  /**
+   * How many leading components the step control sees (default: all). The rest ride along on the same steps
+   * without entering the error norm or the initial-step choice — quadratures such as the energy a dashpot has
+   * dissipated, which depend on the state but never feed back — so adding them leaves the steps, and every
+   * number of the controlled components, exactly as they were. They are still checked for being finite.
+   */
+  errorComponents?: number;
 }
 
 /**
