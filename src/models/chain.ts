@@ -95,10 +95,11 @@ export function chainEnergy(p: ChainParams, y: ArrayLike<number>): { kinetic: nu
  * stretch |xj − xj−1| ≤ √(2E/kj), so |xi| ≤ Σj≤i √(2E/kj). One velocity scale for all masses would let a heavy,
  * slow mass beside a light, fast one (masses decades apart) be resolved only to atol/|vi|, and its energy with it;
  * scaled this way every component's tolerance stands for the same share of E. At rest (E = 0) nothing moves: 1.
+ * `extraEnergy` adds the energy a forcing will bring in (the forced chain's scale).
  */
-export function chainStateScale(p: ChainParams, y0: ArrayLike<number>): number[] {
+export function chainStateScale(p: ChainParams, y0: ArrayLike<number>, extraEnergy = 0): number[] {
   const n = p.m.length;
-  const e = chainEnergy(p, y0).total;
+  const e = chainEnergy(p, y0).total + extraEnergy;
   if (!(e > 0 && Number.isFinite(e))) return new Array<number>(2 * n).fill(1);
   const root = Math.sqrt(2 * e);
   const out = new Array<number>(2 * n);

@@ -1,7 +1,8 @@
 /**
  * The pure definition shared by the chain demos (two-dof, three-dof): n masses in a line, springs and
  * dashpots between them, k1 and c1 to the wall. One factory, so the two demos cannot drift apart.
- * Keys (spec): m1…mn, k1…kn, c1…cn, x10…xn0, v10…vn0, tEnd; channels x1…xn, v1…vn; derived w, f, modes.
+ * Keys (spec): m1…mn, k1…kn, c1…cn, x10…xn0, v10…vn0, F0, Omega, forceOn, tEnd; channels x1…xn, v1…vn,
+ * eta1…etan, KE, PE, Ediss, Ein; derived w, f, modes, frf, zetaModal, wd (the force: dof-chain-forced.ts).
  *
  * The factory is generic in the mass numbers I (1 | 2 for two-dof): every key is a template literal type over
  * I (`m${I}`…), so each demo gets its own parameter type ({ m1, m2, k1, …, tEnd }) without a cast.
@@ -11,10 +12,10 @@ import type { DemoText } from '../../core/demo-text.ts';
 import { num } from '../../core/param-builders.ts';
 import type { NumberParam } from '../../core/param.ts';
 import type { ChannelDesc } from '../../core/trajectory.ts';
-import { integrate } from '../../models/integrate.ts';
-import { chainDampingRate, chainModal, chainRhs, chainStateScale, type ChainParams } from '../../models/chain.ts';
+import { chainDampingRate, chainModal, type ChainParams } from '../../models/chain.ts';
 import { modeInitialState } from '../../models/modal.ts';
 import type { ModalAnalysis } from '../../solvers/generalized-eigen.ts';
+import { ENERGY_CHANNELS, FORCE_DERIVED, forceParamDescs, forcedDerived, modalChannels, solveForcedChain, type ChainForcedDerived, type ForceKey } from './dof-chain-forced.ts';
 
 const SUB = ['₀', '₁', '₂', '₃', '₄', '₅', '₆', '₇', '₈', '₉'];
 const sub = (i: number): string => String(i).split('').map((d) => SUB[Number(d)]).join('');
@@ -22,7 +23,7 @@ const sub = (i: number): string => String(i).split('').map((d) => SUB[Number(d)]
 /** The initial-state keys of the masses I. */
 export type ChainStartKey<I extends number> = `x${I}0` | `v${I}0`;
 /** Every parameter key of the chain of masses I (1-based). */
-export type ChainKey<I extends number> = `m${I}` | `k${I}` | `c${I}` | ChainStartKey<I> | 'tEnd';
+export type ChainKey<I extends number> = `m${I}` | `k${I}` | `c${I}` | ChainStartKey<I> | ForceKey | 'tEnd';
 /** The typed parameters of the chain of masses I: { m1: number; …; tEnd: number }. */
 export type ChainDemoParams<I extends number> = { [K in ChainKey<I>]: number };
 
@@ -31,7 +32,7 @@ export type ChainDerived = {
   w: readonly number[] | null;
   f: readonly number[] | null;
   modes: readonly (readonly number[])[] | null;
-};
+} & ChainForcedDerived;
 
 /** A chain demo's definition, as defineDemo() takes it. */
 export type ChainDefinition<I extends number> = Omit<TimeDemo<ChainDemoParams<I>, ChainDerived>, 'params'> & {
@@ -82,6 +83,7 @@ function chainParamDescs<I extends number>(masses: readonly I[]): NumberParam<Ch
     })),
     ...masses.map((i) => num(`x${i}0`, `Initial displacement ${i}`, `x${sub(i)}(0)`, 'm', [-0.1, 0.1], i === 1 ? 0.1 : 0, '[-10, 10]', { step: 0.001 })),
     ...masses.map((i) => num(`v${i}0`, `Initial velocity ${i}`, `v${sub(i)}(0)`, 'm/s', [-1, 1], 0, '[-100, 100]', { step: 0.01 })),
+    ...forceParamDescs(masses.length),
     num('tEnd', 'Duration', 't_end', 's', [1, 30], 10, '(0, 1000]', { step: 0.5 }),
   ];
 }
@@ -90,6 +92,8 @@ function chainChannels(masses: readonly number[]): ChannelDesc[] {
   return [
     ...masses.map((i) => ({ key: `x${i}`, label: `Displacement ${i}`, symbol: `x${sub(i)}`, unit: 'm' })),
     ...masses.map((i) => ({ key: `v${i}`, label: `Velocity ${i}`, symbol: `v${sub(i)}`, unit: 'm/s' })),
+    ...modalChannels(masses.length, sub),
+    ...ENERGY_CHANNELS,
   ];
 }
 
@@ -115,7 +119,6 @@ export interface ChainDemoOptions<I extends number> {
 export function chainDefinition<const I extends number>(o: ChainDemoOptions<I>): ChainDefinition<I> {
   const { masses } = o;
   checkMasses(masses);
-  const count = masses.length;
   const channels = chainChannels(masses);
   const keys = channels.map((c) => c.key);
   return {
@@ -129,6 +132,7 @@ export function chainDefinition<const I extends number>(o: ChainDemoOptions<I>):
       { key: 'w', label: 'Natural frequencies', symbol: 'ω', unit: 'rad/s' },
       { key: 'f', label: 'Natural frequencies', symbol: 'f', unit: 'Hz' },
       { key: 'modes', label: 'Mode shapes', symbol: 'φ', unit: '', show: 'data' },
+      ...FORCE_DERIVED,
     ],
     derive(p): Derived<ChainDerived> {
       const q = chainParamsOf(p, masses);
@@ -136,31 +140,28 @@ export function chainDefinition<const I extends number>(o: ChainDemoOptions<I>):
       const notes: string[] = [];
       if (!modal) {
         notes.push(OVERFLOW_NOTE);
-        return { values: { w: null, f: null, modes: null }, notes };
+        return { values: { w: null, f: null, modes: null, frf: null, zetaModal: null, wd: null }, notes };
       }
       const { w, modes } = modal;
       if (q.c.some((c) => c > 0)) notes.push('w, f and modes are those of the undamped chain (damping left out).');
-      return { values: { w, f: w.map((x) => x / (2 * Math.PI)), modes }, notes };
+      const forced = forcedDerived(q, p.forceOn, w);
+      return { values: { w, f: w.map((x) => x / (2 * Math.PI)), modes, ...forced.values }, notes: [...notes, ...forced.notes] };
     },
     solve(p) {
       const q = chainParamsOf(p, masses);
-      const w = modalOrNull(q)?.w;
+      const modal = modalOrNull(q);
+      const w = modal?.w;
       const wMax = w ? w[w.length - 1] : Infinity;
-      const y0 = [...q.x0, ...q.v0];
       // If damping, not oscillation, sets the step size (or no frequency is known), a notice about
       // "oscillations" would mislead: the notice then counts the integrator's steps.
       const dampingStiff = !w || dampingRateOrInf(q) > wMax;
-      return integrate(
-        {
-          rhs: chainRhs(q),
-          y0,
-          tEnd: q.tEnd,
-          scale: chainStateScale(q, y0),
-          shortestPeriod: dampingStiff ? undefined : (2 * Math.PI) / wMax,
-        },
+      return solveForcedChain({
+        q,
+        force: { F0: p.F0, Omega: p.Omega, forceOn: p.forceOn },
+        modes: modal?.modes ?? null,
+        shortestPeriod: dampingStiff ? undefined : (2 * Math.PI) / wMax,
         keys,
-        (_t, y, out) => { for (let i = 0; i < 2 * count; i++) out[i] = y[i]; },
-      );
+      });
     },
   };
 }
