@@ -9,13 +9,17 @@
  *   θ_i = a_i θ_{i−1} − b_{i−1}² θ_{i−2},  a_i = m_i λ² + C_ii λ + K_ii,  b_i = C_{i,i+1} λ + K_{i,i+1},
  * in λ = s μ (s the highest undamped ω) and matrices divided by the largest K_ii, so every term is of order one;
  * the roots are found together by the Aberth iteration (aberth.ts) from points beside ±iω_r.
- * Which real roots belong to one mode is not defined by the equations when several modes are overdamped: sorted by
- * size, root i is paired with root i + p (2p real roots) — for a strongly overdamped mode λa λb = ω² with one
- * root far below ω and one far above, so this keeps each mode's two roots together.
+ * Which two real eigenvalues are one overdamped mode is told by their eigenvectors u (the null vectors of
+ * λ²M + λC + K, from its tridiagonal rows): each belongs to the undamped mode r with the largest |φ̂_rᵀ M u|/‖u‖_M
+ * (exact for damping proportional to K, where the eigenvectors are the undamped modes). Sorting the real roots by
+ * size cannot tell: with c_i = 3 k_i, m = 1, 1 and k = 3, 2, mode 1's roots are −0.38 and −2.62, mode 2's −0.34 and
+ * −17.7. Where that labelling leaves a mode without exactly two real roots, they are paired by size: root i with
+ * root i + p of the 2p real roots sorted by |λ|.
  */
 import { aberthRoots, cdiv, cmul, type Complex } from '../solvers/aberth.ts';
 import type { ChainParams } from './chain.ts';
 import { chainMatrices } from './chain.ts';
+import { powerOfTwoNear } from './chain-frf.ts';
 
 export interface DampedModes {
   zeta: number[];
@@ -51,13 +55,13 @@ function newtonRatio(m: number[], C: number[][], K: number[][]): (mu: Complex) =
   };
 }
 
-/** ζ and ωd of every mode, or null when the iteration does not converge. `w` is the undamped ω, ascending. */
-export function chainDampedModes(p: ChainParams, w: readonly number[]): DampedModes | null {
+/** ζ and ωd of every mode, or null when the iteration does not converge. `w`, `modes`: the undamped ω (ascending) and shapes. */
+export function chainDampedModes(p: ChainParams, w: readonly number[], modes: readonly (readonly number[])[]): DampedModes | null {
   const n = p.m.length;
   if (p.c.every((c) => c === 0)) return { zeta: new Array<number>(n).fill(0), wd: [...w] };
   const s = w[n - 1];
   const { C, K } = chainMatrices(p);
-  const kappa = Math.max(...K.map((row, i) => row[i]));
+  const kappa = powerOfTwoNear(Math.max(...K.map((row, i) => row[i])));
   // λ = s μ: a_i = (m_i s²/κ) μ² + (C_ii s/κ) μ + K_ii/κ.
   const mt = p.m.map((mi) => (mi * s) * (s / kappa));
   const Ct = C.map((row) => row.map((x) => (x * s) / kappa));
@@ -68,25 +72,67 @@ export function chainDampedModes(p: ChainParams, w: readonly number[]): DampedMo
   });
   const { roots, converged } = aberthRoots(newtonRatio(mt, Ct, Kt), start);
   if (!converged) return null;
-  return modesOf(roots.map(([re, im]): Complex => [re * s, im * s]));
+  const label = (lambda: number): number => modeOfRealRoot(lambda, mt, Ct, Kt, modes);
+  return modesOf(roots.map(([re, im]): Complex => [re * s, im * s]), (lambda) => label(lambda / s));
+}
+
+/**
+ * The undamped mode (0-based) an eigenvector of the real root μ resembles most, or −1 when a zero off-diagonal
+ * entry leaves the row recursion without an answer.
+ */
+function modeOfRealRoot(mu: number, m: number[], C: number[][], K: number[][], modes: readonly (readonly number[])[]): number {
+  const n = m.length;
+  const a = (i: number): number => m[i] * mu * mu + C[i][i] * mu + K[i][i];
+  const b = (i: number): number => C[i][i + 1] * mu + K[i][i + 1];
+  const u = [1];
+  for (let i = 0; i + 1 < n; i++) {
+    const bi = b(i);
+    if (bi === 0) return -1;
+    u.push(-(a(i) * u[i] + (i > 0 ? b(i - 1) * u[i - 1] : 0)) / bi);
+  }
+  let best = -1, bestShare = -1;
+  modes.forEach((phi, r) => {
+    let dot = 0, norm = 0;
+    for (let i = 0; i < n; i++) { dot += phi[i] * m[i] * u[i]; norm += m[i] * phi[i] * phi[i]; }
+    const share = Math.abs(dot) / Math.sqrt(norm);
+    if (share > bestShare) { bestShare = share; best = r; }
+  });
+  return best;
 }
 
 /** Group the 2n eigenvalues into n modes (see the header) and order them by |λ|. */
-function modesOf(lambda: Complex[]): DampedModes | null {
-  const isReal = (z: Complex): boolean => Math.abs(z[1]) <= 1e-10 * Math.hypot(z[0], z[1]);
+function modesOf(lambda: Complex[], labelOf: (realRoot: number) => number): DampedModes | null {
+  const isReal = (z: Complex): boolean => Math.abs(z[1]) <= 1e-9 * Math.hypot(z[0], z[1]);
   const upper = lambda.filter((z) => !isReal(z) && z[1] > 0);
-  const real = lambda.filter(isReal).map((z) => z[0]).sort((a, b) => Math.abs(a) - Math.abs(b));
+  const real = lambda.filter(isReal).map((z) => z[0]);
   if (2 * upper.length + real.length !== lambda.length || real.length % 2 !== 0) return null;
   const entries: { size: number; zeta: number; wd: number | null }[] = upper.map((z) => {
     const size = Math.hypot(z[0], z[1]);
     return { size, zeta: -z[0] / size, wd: z[1] };
   });
-  const half = real.length / 2;
-  for (let i = 0; i < half; i++) {
-    const a = real[i], b = real[i + half];
+  for (const [a, b] of pairReal(real, labelOf)) {
     const size = Math.sqrt(Math.abs(a)) * Math.sqrt(Math.abs(b));
     entries.push({ size, zeta: -(a + b) / (2 * size), wd: null });
   }
   entries.sort((x, y) => x.size - y.size);
   return { zeta: entries.map((e) => e.zeta), wd: entries.map((e) => e.wd) };
+}
+
+/** Real roots in pairs: by the mode of their eigenvectors, the rest by size (see the header). */
+function pairReal(real: number[], labelOf: (realRoot: number) => number): [number, number][] {
+  const byMode = new Map<number, number[]>();
+  for (const x of real) {
+    const r = labelOf(x);
+    byMode.set(r, [...(byMode.get(r) ?? []), x]);
+  }
+  const pairs: [number, number][] = [];
+  const rest: number[] = [];
+  for (const [r, xs] of byMode) {
+    if (r >= 0 && xs.length === 2) pairs.push([xs[0], xs[1]]);
+    else rest.push(...xs);
+  }
+  rest.sort((x, y) => Math.abs(x) - Math.abs(y));
+  const half = rest.length / 2;
+  for (let i = 0; i < half; i++) pairs.push([rest[i], rest[i + half]]);
+  return pairs;
 }

@@ -7,10 +7,16 @@
  *   θ_0 = 1, θ_i = a_i θ_{i−1} − b_{i−1}² θ_{i−2};  φ_{n+1} = 1, φ_i = a_i φ_{i+1} − b_i² φ_{i+2},
  * a_i = A_ii, b_i = A_{i,i+1}. No pivot is ever divided by but θ_n = det A, so a minor that vanishes (an
  * antiresonance: mass i stands still) gives exactly 0 and only det A = 0 (an undamped pole) has no answer: null.
- * The matrix is divided by its largest K_ii first, so the minors neither overflow nor underflow.
+ * The matrix is divided by the power of two nearest its largest K_ii first (exactly, so an exact pole stays one),
+ * so the minors neither overflow nor underflow.
  */
 import { cdiv, cmul, type Complex } from '../solvers/aberth.ts';
 import { chainMatrices, type ChainParams } from './chain.ts';
+
+/** The power of two nearest x > 0: dividing by it is exact. */
+export function powerOfTwoNear(x: number): number {
+  return Math.pow(2, Math.round(Math.log2(x)));
+}
 
 /** The spec's frf grid: `count` points log-spaced from wLow to wHigh, both ends exact. */
 export function logGrid(wLow: number, wHigh: number, count = 400): number[] {
@@ -22,7 +28,7 @@ export function logGrid(wLow: number, wHigh: number, count = 400): number[] {
 export function chainReceptance(p: ChainParams, j: number, Omega: number): Complex[] | null {
   const n = p.m.length;
   const { C, K } = chainMatrices(p);
-  const kappa = Math.max(...K.map((row, i) => row[i]));
+  const kappa = powerOfTwoNear(Math.max(...K.map((row, i) => row[i])));
   const W2 = (Omega * Omega) / kappa, Wc = Omega / kappa;
   const a: Complex[] = p.m.map((mi, i) => [K[i][i] / kappa - mi * W2, Wc * C[i][i]]);
   const b: Complex[] = Array.from({ length: n - 1 }, (_, i) => [K[i][i + 1] / kappa, Wc * C[i][i + 1]]);

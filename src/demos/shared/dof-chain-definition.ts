@@ -144,7 +144,7 @@ export function chainDefinition<const I extends number>(o: ChainDemoOptions<I>):
       }
       const { w, modes } = modal;
       if (q.c.some((c) => c > 0)) notes.push('w, f and modes are those of the undamped chain (damping left out).');
-      const forced = forcedDerived(q, p.forceOn, w);
+      const forced = forcedDerived(q, p.forceOn, w, modes);
       return { values: { w, f: w.map((x) => x / (2 * Math.PI)), modes, ...forced.values }, notes: [...notes, ...forced.notes] };
     },
     solve(p) {

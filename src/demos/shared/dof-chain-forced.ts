@@ -41,14 +41,14 @@ export const FORCE_DERIVED = [
 ];
 
 /** frf, zetaModal and wd for the undamped ω (ascending), with the notes they need. */
-export function forcedDerived(q: ChainParams, forceOn: number, w: readonly number[] | null): { values: ChainForcedDerived; notes: string[] } {
+export function forcedDerived(q: ChainParams, forceOn: number, w: readonly number[] | null, shapes: readonly (readonly number[])[] = []): { values: ChainForcedDerived; notes: string[] } {
   if (!w) return { values: { frf: null, zetaModal: null, wd: null }, notes: [] };
   const notes: string[] = [];
   const { Omega, X } = chainFrf(q, forceOn, w);
   const frf: Record<string, readonly (number | null)[]> = { Omega };
   X.forEach((xi, i) => { frf[`X${i + 1}`] = xi; });
   if (X.some((xi) => xi.includes(null))) notes.push('frf is null where Ω is exactly an undamped natural frequency (no steady amplitude).');
-  const modes = chainDampedModes(q, w);
+  const modes = chainDampedModes(q, w, shapes);
   if (!modes) notes.push('The damped eigenvalues could not be found to full accuracy here: zetaModal and wd are not given.');
   else if (modes.wd.includes(null)) notes.push('A mode with ζ ≥ 1 does not oscillate: its wd is null.');
   return { values: { frf, zetaModal: modes?.zeta ?? null, wd: modes?.wd ?? null }, notes };
