@@ -47,11 +47,12 @@ describe('chain against N_chain.json', () => {
     it(`${c.id}: every channel x1…xN, v1…vN on the CLI grid`, () => {
       const traj = solveUniformChain(p);
       expect(traj.channels).toEqual(uniformChainChannels(p.N));
-      expect(Object.keys(c.values).sort()).toEqual([...traj.channels].sort());
+      // The reference has the motion's channels; the energies are checked in uniform-chain-energy.test.ts.
+      expect(Object.keys(c.values).sort()).toEqual(traj.channels.filter((ch) => !['KE', 'PE', 'Ediss', 'Ein'].includes(ch)).sort());
       const { t, series } = sampleGrid(traj, c.time.dt);
       expect(t.length).toBe(c.t.length);
       const bound = Math.min(10 * OBSERVED[c.id], 1e-6);
-      for (const ch of traj.channels) expect(seriesError(series[ch], c.values[ch]), ch).toBeLessThanOrEqual(bound);
+      for (const ch of Object.keys(c.values)) expect(seriesError(series[ch], c.values[ch]), ch).toBeLessThanOrEqual(bound);
     });
 
     it(`${c.id}: w, f, q at relative 1e-9; modes per mode at 1e-9 with the reference's exact zeros exactly 0`, () => {

@@ -121,9 +121,9 @@ describe('chain: starting shapes, clamps and exact zeros', () => {
 
 describe('chain: cost and range', () => {
   // Its speed is the benchmark's to measure (npm run bench), not a timed test's: this checks the size only.
-  it('N = 200: 400 channels, finite frames over the run', () => {
+  it('N = 200: 400 channels and the 4 energies, finite frames over the run', () => {
     const traj = solveUniformChain({ ...base, N: 200, c: 2, j: 50, tEnd: 60 });
-    expect(traj.channels.length).toBe(400);
+    expect(traj.channels.length).toBe(404);
     for (let n = 0; n < 100; n++) for (const v of Object.values(traj.at(0.6 * n))) expect(Number.isFinite(v)).toBe(true);
   });
 

@@ -6,6 +6,12 @@
  * beside equal springs, so C = (c/k) K and the undamped sine modes (uniform-chain.ts) uncouple it exactly
  * (K φ_r = m ω_r² φ_r gives C φ_r = m (c/k) ω_r² φ_r). The sine modes are orthogonal, so the projection is exact.
  * Channels x1…xN (m), v1…vN (m/s). A frame costs N modal responses plus an N×N sum: O(N²), 40 000 products at N = 200.
+ * Energy channels (J): KE = ½ m Σ v_i², PE = ½ k Σ (stretch of each spring)² (N + 1 springs fixed–fixed, N fixed–free),
+ * Ein = 0 (nothing drives the chain), and Ediss the work of the dashpots. There is no integrator to carry it as a
+ * state: since C = (c/k) K leaves the modes uncoupled, each mode dissipates exactly the energy it loses,
+ *   Ediss = Σ_r ½ M_r [(η̇_r(0)² − η̇_r(t)²) + ((ω_r η_r(0))² − (ω_r η_r(t))²)],  M_r = m φ_r·φ_r,
+ * in closed form from the modal responses (0 exactly when c = 0). The balance check KE + PE + Ediss = E(0) then tests
+ * the modal superposition against the energies of the masses and springs themselves.
  */
 import { fromFunction, type Trajectory } from '../core/trajectory.ts';
 import { uniformChainModes, type UniformChainParams } from './uniform-chain.ts';
@@ -13,10 +19,10 @@ import { clampToN, initialShape } from './uniform-chain-init.ts';
 import { creepResponse, modalFreeResponse, type ModalResponse } from './uniform-chain-modal-response.ts';
 import { scaledProduct } from './scaled-product.ts';
 
-/** x1…xN, v1…vN. */
+/** x1…xN, v1…vN, then the energy channels KE, PE, Ediss, Ein. */
 export function uniformChainChannels(N: number): string[] {
   const idx = Array.from({ length: N }, (_, i) => i + 1);
-  return [...idx.map((i) => `x${i}`), ...idx.map((i) => `v${i}`)];
+  return [...idx.map((i) => `x${i}`), ...idx.map((i) => `v${i}`), 'KE', 'PE', 'Ediss', 'Ein'];
 }
 
 export function solveUniformChain(p: UniformChainParams): Trajectory {
@@ -33,10 +39,26 @@ export function solveUniformChain(p: UniformChainParams): Trajectory {
   // Modes that start at exactly 0 stay there: skipping them keeps a single-mode start exactly single-mode.
   const active = eta0.map((e, r) => (e !== 0 ? r : -1)).filter((r) => r >= 0);
   const eta = new Float64Array(N), deta = new Float64Array(N);
+  const modalMass = modes.map((phi) => p.m * phi.reduce((a, x) => a + x * x, 0));
+  const wallAtEnd = p.ends === 'fixed-fixed';
+  const energies = (out: number[]): void => {
+    let ke = 0, pe = 0;
+    for (let i = 0; i < N; i++) {
+      ke += out[N + i] * out[N + i];
+      const stretch = out[i] - (i > 0 ? out[i - 1] : 0);
+      pe += stretch * stretch;
+    }
+    if (wallAtEnd) pe += out[N - 1] * out[N - 1];
+    out[2 * N] = 0.5 * p.m * ke;
+    out[2 * N + 1] = 0.5 * p.k * pe;
+    out[2 * N + 3] = 0;
+  };
   return fromFunction(p.tEnd, uniformChainChannels(N), (t, out) => {
     if (t === 0) {
       // The start itself, not its N-mode reconstruction: masses at rest at 0 are exactly 0.
       for (let i = 0; i < N; i++) { out[i] = x0[i]; out[N + i] = 0; }
+      energies(out);
+      out[2 * N + 2] = 0;
       return;
     }
     for (const r of active) [eta[r], deta[r]] = responses[r].at(t);
@@ -46,6 +68,16 @@ export function solveUniformChain(p: UniformChainParams): Trajectory {
       out[i] = x;
       out[N + i] = v;
     }
+    energies(out);
+    let diss = 0;
+    if (p.c !== 0) {
+      // Every start is at rest: η̇_r(0) = 0.
+      for (const r of active) {
+        const a0 = w[r] * eta0[r], a = w[r] * eta[r];
+        diss += 0.5 * modalMass[r] * ((a0 - a) * (a0 + a) - deta[r] * deta[r]);
+      }
+    }
+    out[2 * N + 2] = diss;
   });
 }
 

@@ -49,13 +49,14 @@ describe('chain: interface', () => {
     expect(base).toEqual({ N: 8, ends: 'fixed-fixed', m: 1, k: 100, c: 0, init: 'pluck', amp: 0.1, j: 3, r: 1, tEnd: 20, view: 'longitudinal', watch: 3 });
   });
 
-  it('channels are x1…xN, v1…vN for the N given (the default list for N = 8)', () => {
-    expect(chain.channels.map((c) => c.key)).toEqual([...[1, 2, 3, 4, 5, 6, 7, 8].map((i) => `x${i}`), ...[1, 2, 3, 4, 5, 6, 7, 8].map((i) => `v${i}`)]);
+  it('channels are x1…xN, v1…vN for the N given (the default list for N = 8), then KE, PE, Ediss, Ein', () => {
+    expect(chain.channels.map((c) => c.key)).toEqual([...[1, 2, 3, 4, 5, 6, 7, 8].map((i) => `x${i}`), ...[1, 2, 3, 4, 5, 6, 7, 8].map((i) => `v${i}`), 'KE', 'PE', 'Ediss', 'Ein']);
     const big = channelsOf(chain, { ...base, N: 200 });
-    expect(big.length).toBe(400);
+    expect(big.length).toBe(404);
+    expect(big[400]).toMatchObject({ key: 'KE', unit: 'J' });
     expect(big[199]).toMatchObject({ key: 'x200', unit: 'm' });
     expect(big[399]).toMatchObject({ key: 'v200', unit: 'm/s' });
-    expect(chain.solve({ ...base, N: 200 }).channels.length).toBe(400);
+    expect(chain.solve({ ...base, N: 200 }).channels.length).toBe(404);
   });
 
   it('j, r and watch above N are clamped to N with a notice, in the CLI too (never refused)', () => {
@@ -104,11 +105,12 @@ describe('chain against N_chain.json, through the definition', () => {
       expect(notices).toEqual([]);
       const traj = chain.solve(params);
       expect(channelsOf(chain, params).map((ch) => ch.key)).toEqual([...traj.channels]);
-      expect(Object.keys(c.values).sort()).toEqual([...traj.channels].sort());
+      // The reference has the motion's channels; the energy channels are checked in uniform-chain-energy.test.ts.
+      expect(Object.keys(c.values).sort()).toEqual(traj.channels.filter((ch) => !['KE', 'PE', 'Ediss', 'Ein'].includes(ch)).sort());
       const { t, series } = sampleGrid(traj, c.time.dt, params.tEnd);
       expect(t.length).toBe(c.t.length);
       const bound = Math.min(10 * OBSERVED[c.id], 1e-6);
-      for (const ch of traj.channels) expect(seriesError(series[ch], c.values[ch]), ch).toBeLessThanOrEqual(bound);
+      for (const ch of Object.keys(c.values)) expect(seriesError(series[ch], c.values[ch]), ch).toBeLessThanOrEqual(bound);
       const d = chain.derive(params).values;
       for (const key of ['w', 'f', 'q'] as const) {
         c.derived[key].forEach((v, i) => expect(Math.abs(d[key][i] - v), `${key}[${i}]`).toBeLessThanOrEqual(1e-9 * Math.abs(v)));

@@ -15,14 +15,17 @@ import type { ChannelDesc } from '../../core/trajectory.ts';
 import { uniformChainDerived } from '../../models/uniform-chain-derived.ts';
 import { scaledProduct } from '../../models/scaled-product.ts';
 import { solveUniformChain, uniformChainChannels } from '../../models/uniform-chain-solve.ts';
+import { ENERGY_CHANNELS } from '../shared/energy-channels.ts';
 import { chainText } from './text.ts';
 
 /** The most masses the slider offers (typed entry goes to 200); above it the drawing is a string of beads. */
 export const SLIDER_N = 30;
 
-/** Every channel of a chain of N masses: x1…xN (m), then v1…vN (m/s). */
+/** Every channel of a chain of N masses: x1…xN (m), then v1…vN (m/s), then the energy channels (J). */
 export function chainChannels(N: number): ChannelDesc[] {
   return uniformChainChannels(N).map((key) => {
+    const energy = ENERGY_CHANNELS.find((c) => c.key === key);
+    if (energy) return energy;
     const i = key.slice(1);
     return key.startsWith('x')
       ? { key, label: `Displacement of mass ${i}`, symbol: `x_${i}`, unit: 'm' }
