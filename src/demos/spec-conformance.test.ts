@@ -13,6 +13,7 @@ import { defaults, type NumberParam, type ParamDesc } from '../core/param.ts';
 import { checkRow } from '../../tests/support/spec-rows.ts';
 import { crossKeyLimits, namedOutputs, proseRows, specSection, tableRows, SPEC, type SpecRow } from '../../tests/support/spec-tables.ts';
 import { PENDING_ADDITIONS, PENDING_SECTIONS } from '../../tests/support/spec-pending.ts';
+import { addedRows } from '../../tests/support/spec-added.ts';
 
 function rowsOf(model: DemoModel): SpecRow[] {
   const text = specSection(model.id);
@@ -44,6 +45,19 @@ for (const model of demos) {
       const specKeys = rows.map((r) => r.key);
       expect(model.params.map((d) => d.key).filter((k) => specKeys.includes(k))).toEqual(specKeys);
       for (const row of rows) checkRow(model, text, row, must(model.params.find((d) => d.key === row.key), `key ${row.key}`));
+    });
+
+    const added = addedRows(model.id, (block) => PENDING_ADDITIONS.some((p) => p.section === model.id && block.trim().startsWith(p.starts)));
+    if (added.length) {
+      it('has the keys of its Added blocks, each one\'s every cell matching its descriptor', () => {
+        for (const row of added) checkRow(model, text, row, must(model.params.find((d) => d.key === row.key), `added key ${row.key}`));
+      });
+    }
+
+    it('has the CLI section\'s added energy channels all four or none, in J', () => {
+      const { channels } = outputsOf(model);
+      const energy = ['KE', 'PE', 'Ediss', 'Ein'].filter((k) => channels.has(k));
+      if (energy.length) expect(energy.map((k) => `${k} [${channels.get(k)}]`)).toEqual(['KE [J]', 'PE [J]', 'Ediss [J]', 'Ein [J]']);
     });
 
     it('has every channel, derived value (with its fields) and series the spec names, in the spec\'s units', () => {

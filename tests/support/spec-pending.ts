@@ -16,10 +16,6 @@ export const PENDING_SECTIONS: Readonly<Record<string, number>> = {
 export const PENDING_ADDITIONS: readonly { section: string; starts: string; issue: number }[] = [
   { section: 'cli', starts: 'energy channels', issue: 21 },
   { section: 'base', starts: 'derived: `frf`', issue: 21 },
-  { section: 'pendulum', starts: 'damped and driven', issue: 21 },
-  { section: 'two-dof', starts: 'harmonic force', issue: 21 },
-  { section: 'two-dof', starts: 'channels: `eta1`', issue: 21 },
-  { section: 'three-dof', starts: 'the harmonic force', issue: 21 },
   { section: 'coupled-pendulums', starts: 'derived: `frf` also has `P1`', issue: 21 },
   { section: 'quarter-car', starts: 'derived: `frf` also has `A`', issue: 21 },
 ];
