@@ -15,7 +15,7 @@ import type { ChannelDesc } from '../../core/trajectory.ts';
 import { uniformChainDerived } from '../../models/uniform-chain-derived.ts';
 import { scaledProduct } from '../../models/scaled-product.ts';
 import { solveUniformChain, uniformChainChannels } from '../../models/uniform-chain-solve.ts';
-import { ENERGY_CHANNELS } from '../shared/energy-channels.ts';
+import { ENERGY_CHANNELS } from '../shared/energy-channels-definition.ts';
 import { chainText } from './text.ts';
 
 /** The most masses the slider offers (typed entry goes to 200); above it the drawing is a string of beads. */

@@ -4,7 +4,7 @@ import { num } from '../../core/param-builders.ts';
 import { integrate } from '../../models/integrate.ts';
 import { pendulumRegime, smallAnglePeriod } from '../../models/pendulum.ts';
 import { drivenPendulumRhs, isFreePendulum, pendulumEnergies, smallAngleModel } from '../../models/pendulum-driven.ts';
-import { ENERGY_CHANNELS } from '../shared/energy-channels.ts';
+import { ENERGY_CHANNELS } from '../shared/energy-channels-definition.ts';
 import { pendulumText } from './text.ts';
 
 /** T, motion and θmax are those of the free undamped pendulum: null when it is damped or driven. */

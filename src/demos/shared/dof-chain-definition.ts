@@ -2,7 +2,7 @@
  * The pure definition shared by the chain demos (two-dof, three-dof): n masses in a line, springs and
  * dashpots between them, k1 and c1 to the wall. One factory, so the two demos cannot drift apart.
  * Keys (spec): m1…mn, k1…kn, c1…cn, x10…xn0, v10…vn0, F0, Omega, forceOn, tEnd; channels x1…xn, v1…vn,
- * eta1…etan, KE, PE, Ediss, Ein; derived w, f, modes, frf, zetaModal, wd (the force: dof-chain-forced.ts).
+ * eta1…etan, KE, PE, Ediss, Ein; derived w, f, modes, frf, zetaModal, wd (the force: dof-chain-forced-definition.ts).
  *
  * The factory is generic in the mass numbers I (1 | 2 for two-dof): every key is a template literal type over
  * I (`m${I}`…), so each demo gets its own parameter type ({ m1, m2, k1, …, tEnd }) without a cast.
@@ -15,7 +15,7 @@ import type { ChannelDesc } from '../../core/trajectory.ts';
 import { chainDampingRate, chainModal, type ChainParams } from '../../models/chain.ts';
 import { modeInitialState } from '../../models/modal.ts';
 import type { ModalAnalysis } from '../../solvers/generalized-eigen.ts';
-import { ENERGY_CHANNELS, FORCE_DERIVED, forceParamDescs, forcedDerived, modalChannels, solveForcedChain, type ChainForcedDerived, type ForceKey } from './dof-chain-forced.ts';
+import { ENERGY_CHANNELS, FORCE_DERIVED, forceParamDescs, forcedDerived, modalChannels, solveForcedChain, type ChainForcedDerived, type ForceKey } from './dof-chain-forced-definition.ts';
 
 const SUB = ['₀', '₁', '₂', '₃', '₄', '₅', '₆', '₇', '₈', '₉'];
 const sub = (i: number): string => String(i).split('').map((d) => SUB[Number(d)]).join('');

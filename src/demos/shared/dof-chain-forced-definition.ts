@@ -11,7 +11,7 @@ import { chainDampedModes } from '../../models/chain-damped-modes.ts';
 import { forceEnergyScale, forcedChainRhs, massNormalizedModes, modalCoordinatesOf, type ChainForce } from '../../models/chain-forced.ts';
 import { chainFrf } from '../../models/chain-frf.ts';
 import { integrate } from '../../models/integrate.ts';
-import { ENERGY_CHANNELS } from './energy-channels.ts';
+import { ENERGY_CHANNELS } from './energy-channels-definition.ts';
 
 export type ForceKey = 'F0' | 'Omega' | 'forceOn';
 
