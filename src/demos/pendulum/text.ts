@@ -9,6 +9,7 @@ export const pendulumText: DemoText = {
   category: 'sdof',
   equations: [
     String.raw`\ddot\theta + \frac{g}{L}\sin\theta = 0`,
+    String.raw`\text{damped, driven: } \ddot\theta + 2\zeta\omega_s\dot\theta + \frac{g}{L}\sin\theta = A\cos\Omega t,\quad \omega_s = \sqrt{g/L}`,
     String.raw`T = 4\sqrt{L/g}\;K(k^2),\qquad k = \sin\frac{\theta_{\max}}{2}`,
     String.raw`K(m) = \int_0^{\pi/2}\frac{d\varphi}{\sqrt{1 - m\sin^2\varphi}}`,
     String.raw`T_0 = 2\pi\sqrt{L/g},\qquad \frac{T}{T_0} \approx 1 + \frac{\theta_{\max}^2}{16}`,
@@ -35,12 +36,23 @@ export const pendulumText: DemoText = {
   pendulum lingers near the top. The dashed ghost in the drawing is the small-angle solution
   $\theta_0\cos\omega_n t + (\omega_0/\omega_n)\sin\omega_n t$ from the same start: it runs ahead a little more
   every swing, and it can never go over the top.</p>
+  <p><strong>Damping and a drive.</strong> The damping ratio $\zeta$ adds $-2\zeta\omega_s\dot\theta$ and the drive
+  $A\cos\Omega t$ (an angular acceleration, rad/s², as from a shaken pivot) to $\ddot\theta$. The ghost is then the
+  damped, driven small-angle model $\ddot\theta + 2\zeta\omega_s\dot\theta + \omega_s^2\theta = A\cos\Omega t$ in closed
+  form. Damped, every swing dies away to the bottom; driven, the motion settles (after the start has died away) onto
+  an <em>attractor</em>, a closed loop in the phase portrait: small and elliptical, like the linear steady state, for a
+  weak drive, but lopsided, period-multiplied or chaotic for a strong one near $\omega_s$. A long duration shows the
+  loop the orbit winds onto. The exact period $T$ and the kind of motion describe the free undamped pendulum, so
+  with $\zeta > 0$ or $A > 0$ they are not given. The energies (in the CLI and the exports) are those of a 1 kg bob:
+  kinetic $\tfrac12 L^2\dot\theta^2$, potential $gL(1 - \cos\theta)$ (zero at the bottom), the energy the damping has
+  taken and the work the drive has done; KE + PE + E<sub>diss</sub> − E<sub>in</sub> keeps its value at $t = 0$.</p>
   <p>The motion is integrated by an adaptive Dormand–Prince 5(4) integrator at a relative tolerance of
   $10^{-10}$ and checked against the exact solution in Jacobi elliptic functions. The rod is drawn at a fixed
   length; the scale bar gives its true size.</p>`,
   differences: [
     'The original labelled its initial-velocity control in m/s, but the quantity is an angular velocity in rad/s. Here $\\omega_0$ is in rad/s (or °/s under Display).',
     'The original\'s initial velocity could not go negative, so the pendulum could only be launched one way. Here $\\omega_0$ runs from −10 to 10 rad/s, and the pendulum can be sent over the top in either direction.',
+    'New here: damping and a harmonic drive, with the small-angle model damped and driven alike, and the energy balance (CLI and exports).',
   ],
   tryThis: [
     {
@@ -58,6 +70,14 @@ export const pendulumText: DemoText = {
     {
       text: 'Take the 90° pendulum to the Moon (g = 1.62 m/s²). Both periods grow; does their ratio T/T₀ change?',
       params: { L: 3, theta0: 1.5708, omega0: 0, g: 1.62, tEnd: 30 },
+    },
+    {
+      text: 'Damp the 90° swing (ζ = 0.05). The small-angle ghost decays at the rate ζωs; predict whether the real pendulum\'s swings die faster or slower at first, then watch the phase portrait spiral into the bottom.',
+      params: { L: 3, theta0: 1.5708, omega0: 0, g: 9.81, zeta: 0.05, drive: 0, tEnd: 40 },
+    },
+    {
+      text: 'Drive it gently near resonance (A = 0.3 rad/s², Ω = 1.7 rad/s, ζ = 0.1) from rest. Predict the steady amplitude of the small-angle model, A/√((ωs² − Ω²)² + (2ζωsΩ)²), then play: the phase portrait winds onto its attractor. Raise A to 3 and compare.',
+      params: { L: 3, theta0: 0, omega0: 0, g: 9.81, zeta: 0.1, drive: 0.3, Omega: 1.7, tEnd: 60 },
     },
   ],
   assignment: { params: { L: 3, g: 9.81, theta0: 0.1745, omega0: 0, tEnd: 30 }, fixed: ['L', 'g'], varies: ['theta0', 'omega0'] },

@@ -50,13 +50,15 @@ function withOwn<I extends number>(demo: ChainDemo<I>, base: ChainDemoParams<I>,
 
 describe('chain demos: interface', () => {
   it('keys, defaults and channels are the spec\'s', () => {
-    expect(twoDof.params.map((d) => d.key)).toEqual(['m1', 'm2', 'k1', 'k2', 'c1', 'c2', 'x10', 'x20', 'v10', 'v20', 'tEnd']);
-    expect(defaults(twoDof.params)).toEqual({ m1: 5, m2: 5, k1: 200, k2: 200, c1: 0, c2: 0, x10: 0.1, x20: 0, v10: 0, v20: 0, tEnd: 10 });
-    expect(twoDof.channels.map((c) => c.key)).toEqual(['x1', 'x2', 'v1', 'v2']);
-    expect(threeDof.params.map((d) => d.key)).toEqual(['m1', 'm2', 'm3', 'k1', 'k2', 'k3', 'c1', 'c2', 'c3', 'x10', 'x20', 'x30', 'v10', 'v20', 'v30', 'tEnd']);
+    const force = ['F0', 'Omega', 'forceOn'];
+    const energy = ['KE', 'PE', 'Ediss', 'Ein'];
+    expect(twoDof.params.map((d) => d.key)).toEqual(['m1', 'm2', 'k1', 'k2', 'c1', 'c2', 'x10', 'x20', 'v10', 'v20', ...force, 'tEnd']);
+    expect(defaults(twoDof.params)).toEqual({ m1: 5, m2: 5, k1: 200, k2: 200, c1: 0, c2: 0, x10: 0.1, x20: 0, v10: 0, v20: 0, F0: 0, Omega: 10, forceOn: 1, tEnd: 10 });
+    expect(twoDof.channels.map((c) => c.key)).toEqual(['x1', 'x2', 'v1', 'v2', 'eta1', 'eta2', ...energy]);
+    expect(threeDof.params.map((d) => d.key)).toEqual(['m1', 'm2', 'm3', 'k1', 'k2', 'k3', 'c1', 'c2', 'c3', 'x10', 'x20', 'x30', 'v10', 'v20', 'v30', ...force, 'tEnd']);
     const d3 = defaults(threeDof.params);
     expect([d3.x10, d3.x20, d3.x30, d3.c3, d3.m3, d3.k3]).toEqual([0.1, 0, 0, 0, 5, 200]);
-    expect(threeDof.channels.map((c) => c.key)).toEqual(['x1', 'x2', 'x3', 'v1', 'v2', 'v3']);
+    expect(threeDof.channels.map((c) => c.key)).toEqual(['x1', 'x2', 'x3', 'v1', 'v2', 'v3', 'eta1', 'eta2', 'eta3', ...energy]);
   });
 });
 

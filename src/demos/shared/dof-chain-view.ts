@@ -11,6 +11,8 @@ import { modalContent, peakBound, type ModalContent } from '../../models/modal-c
 import { chainScene } from './dof-chain-scene.ts';
 import { chainParamsOf, modeStartParams, type ChainDemoParams, type ChainDerived } from './dof-chain-definition.ts';
 import { modalPanel } from './modal-panel.ts';
+import { frfPlot, modalPlot } from './dof-chain-plots.ts';
+import type { PanelSpec } from '../../shell/panel.ts';
 
 const SUB = ['₀', '₁', '₂', '₃', '₄', '₅', '₆', '₇', '₈', '₉'];
 
@@ -32,6 +34,8 @@ export interface ChainViewOptions<I extends number> {
   model: DemoModel<ChainDemoParams<I>, ChainDerived>;
   /** The model's mass numbers, 1…n in order (as given to chainDefinition). */
   masses: readonly I[];
+  /** Panels of this page only, after the modal panel (three-dof's one plot per block). */
+  panels?: readonly PanelSpec<ChainDemoParams<I>, ChainDerived>[];
 }
 
 export function chainView<const I extends number>(o: ChainViewOptions<I>): AnyView {
@@ -56,12 +60,14 @@ export function chainView<const I extends number>(o: ChainViewOptions<I>): AnyVi
         kind: 'time', id: 'v', title: 'Velocities', y: { label: 'v', unit: 'm/s' },
         series: masses.map((i) => ({ channel: `v${i}`, label: `v${SUB[i]}` })),
       },
+      frfPlot(masses),
+      modalPlot(masses),
     ],
     panels: [modalPanel<ChainDemoParams<I>, ChainDerived>({
       count,
       startParams: (p, r) => modeStartParams(p, masses, r),
       shares: (p, d) => content(p, d).share,
-    })],
+    }), ...(o.panels ?? [])],
   });
 }
 

@@ -13,6 +13,7 @@ export const twoDofText: DemoText = {
     String.raw`\begin{aligned} m_2\ddot x_2 &- c_2\,\dot x_1 + c_2\,\dot x_2 \\ &- k_2\,x_1 + k_2\,x_2 = 0 \end{aligned}`,
     String.raw`K = \begin{bmatrix} k_1+k_2 & -k_2 \\ -k_2 & k_2 \end{bmatrix}`,
     String.raw`K\varphi = \omega^2 M\varphi,\quad \det(K - \omega^2 M) = 0`,
+    String.raw`\text{forced: } {} + F_0\cos(\Omega t)\ \text{on mass } j,\quad (K - \Omega^2 M + i\Omega C)\mathbf X = F_0\mathbf e_j`,
   ],
   about: chainAbout(2, String.raw`<p>Here $M = \operatorname{diag}(m_1, m_2)$, $K$ is the matrix shown above and $C$ has
   its pattern with $c_1$, $c_2$. For equal masses $m$ and equal springs $k$ the determinant gives
@@ -22,12 +23,15 @@ export const twoDofText: DemoText = {
   differences: [
     'The original\'s second equation of motion had $c_1$ where $c_2$ belongs. A dashpot between the blocks pushes them equally and oppositely, so the same $c_2$ must appear in both equations; with $c_1 \\ne c_2$ the original solved a system that no arrangement of dashpots makes. Here both equations use $c_2$ for the dashpot between the blocks.',
     'The natural frequencies, the mode shapes and a "start in mode r" button are new; the original showed only the time histories. Initial velocities are parameters too.',
+    'New here: a harmonic force on either block, its frequency response with resonances and antiresonances, the damped modes\' ζ and ωd, the modal coordinates η(t), and the energy balance (in the CLI and the exports).',
   ],
   tryThis: [
     { text: 'Only block 1 is pushed. Predict: will the motion ever repeat exactly? Look at the energy column of the mode table: this start mixes both modes, and ω₂/ω₁ = 2.618… is not a ratio of whole numbers.', params: { x10: 0.1, x20: 0, v10: 0, v20: 0, c1: 0, c2: 0 } },
     { text: 'This start is mode 1 (x₁₀ : x₂₀ = 0.618 : 1). Predict the ratio x₁/x₂ at t = 7 s, then scrub there and read the plot. Try "Start in mode 2" as well.', params: { x10: 0.0618, x20: 0.1, v10: 0, v20: 0, c1: 0, c2: 0 } },
     { text: 'Only the dashpot between the blocks (c₂ = 4 N·s/m). Which mode dies away first? Hint: in mode 1 the blocks move nearly together, so that dashpot hardly moves.', params: { x10: 0.1, x20: 0, v10: 0, v20: 0, c1: 0, c2: 4, tEnd: 20 } },
     { text: 'Kick block 2 from rest (v₂₀ = 0.5 m/s). How far does block 1 move, and when does it start?', params: { x10: 0, x20: 0, v10: 0, v20: 0.5, c1: 0, c2: 0 } },
+    { text: 'Shake block 1 with F₀ = 20 N at Ω = √(k₂/m₂) = 6.32 rad/s, the antiresonance of block 1 in the frequency-response plot. Predict how block 1 moves once the start has died away, then play; block 2 is now a tuned absorber.', params: { x10: 0, x20: 0, v10: 0, v20: 0, c1: 2, c2: 0, F0: 20, Omega: 6.3246, forceOn: 1, tEnd: 30 } },
+    { text: 'Force block 1 near the first natural frequency (Ω = 3.9 rad/s) with light damping. Read |X₁/F₀| at the marker and predict the steady amplitude of block 1 for F₀ = 2 N; then play to the end and read it off the displacement plot.', params: { x10: 0, x20: 0, v10: 0, v20: 0, c1: 1, c2: 1, F0: 2, Omega: 3.9, forceOn: 1, tEnd: 30 } },
   ],
   assignment: {
     params: { m1: 5, m2: 5, k1: 200, k2: 200, c1: 0, c2: 0, x10: 0.1, x20: 0, v10: 0, v20: 0 },
