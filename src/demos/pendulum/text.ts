@@ -9,7 +9,7 @@ export const pendulumText: DemoText = {
   category: 'sdof',
   equations: [
     String.raw`\ddot\theta + \frac{g}{L}\sin\theta = 0`,
-    String.raw`\text{damped, driven: } \ddot\theta + 2\zeta\omega_s\dot\theta + \frac{g}{L}\sin\theta = A\cos\Omega t,\quad \omega_s = \sqrt{g/L}`,
+    String.raw`\begin{aligned} &\ddot\theta + 2\zeta\omega_s\dot\theta + \tfrac{g}{L}\sin\theta = A\cos\Omega t \\ &\text{(damped, driven; } \omega_s = \sqrt{g/L}) \end{aligned}`,
     String.raw`T = 4\sqrt{L/g}\;K(k^2),\qquad k = \sin\frac{\theta_{\max}}{2}`,
     String.raw`K(m) = \int_0^{\pi/2}\frac{d\varphi}{\sqrt{1 - m\sin^2\varphi}}`,
     String.raw`T_0 = 2\pi\sqrt{L/g},\qquad \frac{T}{T_0} \approx 1 + \frac{\theta_{\max}^2}{16}`,

@@ -23,7 +23,7 @@ function omegaRange<I extends number>(p: ChainDemoParams<I>, masses: readonly I[
 
 export function frfPlot<I extends number>(masses: readonly I[]): CurvePlotSpec<ChainDemoParams<I>, ChainDerived> {
   return {
-    kind: 'curve', id: 'frf', title: 'Frequency response per unit force |Xᵢ/F₀|',
+    kind: 'curve', id: 'frf', title: 'Frequency response |Xᵢ/F₀|',
     x: { label: 'Forcing frequency Ω', unit: 'rad/s', scale: 'log' },
     y: { label: '|X/F₀|', unit: 'm/N', scale: 'log' },
     curves: (_p, d: Derived<ChainDerived>): Curve[] => {

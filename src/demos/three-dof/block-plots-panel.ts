@@ -33,7 +33,8 @@ export const blockPlotsPanel: PanelSpec<P, ChainDerived> = {
       for (const v of plots) v.update(last);
       if (lastFrame) for (const v of plots) v.cursor(lastFrame);
     };
-    const show = (): void => { grid.hidden = !box.checked; };
+    // .plots sets display, which would override the hidden attribute.
+    const show = (): void => { grid.style.display = box.checked ? '' : 'none'; };
     box.addEventListener('change', () => {
       show();
       // A plot's width is observed once it is laid out: draw on the next frame.
