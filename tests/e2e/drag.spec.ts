@@ -258,13 +258,14 @@ test('free: a horizontal drag along the x(t) plot scrubs t, and the cursor follo
 });
 
 // The markers of the curve plots that set a key: dragged along the x axis, the marker follows the pointer.
-const MARKERS: readonly { id: string; plot: string; key: string; also?: Record<string, number> }[] = [
+const MARKERS: readonly { id: string; plot: string; key: string; also?: Record<string, number>; query?: string }[] = [
   { id: 'base', plot: 'tr', key: 'r' }, { id: 'forced', plot: 'M', key: 'r' }, { id: 'pendulum', plot: 'period', key: 'theta0', also: { omega0: 0 } },
+  { id: 'two-dof', plot: 'frf', key: 'Omega', query: 't=0&F0=5' }, { id: 'three-dof', plot: 'frf', key: 'Omega', query: 't=0&F0=5&forceOn=2' },
 ];
 for (const m of MARKERS) {
   test(`${m.id}: dragging the ${m.plot} plot's marker sets ${m.key}`, async ({ page, log }) => {
     void log;
-    await openDemo(page, m.id, 't=0&omega0=0.5');
+    await openDemo(page, m.id, m.query ?? 't=0&omega0=0.5');
     await page.emulateMedia({ reducedMotion: 'reduce' });
     const knob = page.locator(`[data-plot="${m.plot}"] .marker-knob`);
     await knob.scrollIntoViewIfNeeded();

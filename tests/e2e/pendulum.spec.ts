@@ -130,3 +130,25 @@ test('near the top (θ0 = 3.14159) the period marker is on the exact curve (log 
   expect(r.gap).toBeLessThan(3);
   expect(r.inside).toBe(true);
 });
+
+test('damped and driven: labelled sliders, T and the motion not given, the orbit winds onto its attractor', async ({ page, log }) => {
+  void log;
+  await openDemo(page, 'pendulum', 't=0&theta0=0&zeta=0.1&drive=0.3&Omega=1.7&tEnd=60');
+  for (const label of ['Damping ratio', 'Drive amplitude', 'Drive frequency']) await expect(page.getByLabel(label, { exact: false }).first()).toBeVisible();
+  await expect(page.locator('[data-readout="T"]')).toHaveText('—');
+  await expect(page.locator('[data-readout="motion"]')).toHaveText('—');
+  await expect(page.locator('[data-readout="T0"]')).toHaveText('3.475 s');
+  // Late in the run the small-angle model is its steady state, A/√((ωs² − Ω²)² + (2ζωsΩ)²) = 0.415 rad in amplitude.
+  const late = await page.evaluate(() => {
+    let big = 0;
+    for (let i = 0; i <= 400; i++) {
+      window.vibrationLab!.setTime(50 + (10 * i) / 400);
+      big = Math.max(big, Math.abs((window.vibrationLab!.state().frame as unknown as Record<string, number>).thetaLinear));
+    }
+    return big;
+  });
+  const ws = Math.sqrt(9.81 / 3);
+  expect(late).toBeCloseTo(0.3 / Math.hypot(ws * ws - 1.7 * 1.7, 2 * 0.1 * ws * 1.7), 3);
+  const f = await frameOf(page);
+  for (const k of ['KE', 'PE', 'Ediss', 'Ein']) expect(Number.isFinite(f[k]), k).toBe(true);
+});
