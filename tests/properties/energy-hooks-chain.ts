@@ -36,6 +36,8 @@ export function chainHook(n: number): EnergyHook {
     setup(model, p, undamped) {
       const q = tunedSprings(model, p, idx);
       if (undamped) for (const i of idx) q[`c${i}`] = 0;
+      // The free chain's law: a harmonic force does work (its balance, with Ein, is dof-chain-forced-definition.test.ts's).
+      if ('F0' in q) q.F0 = 0;
       const periods = linearPeriods(model, q);
       if (!periods) return 'no frequencies';
       const s = windowed(model, q, 0, periods, idx.every((i) => q[`c${i}`] === 0) ? 'conserved' : 'non-increasing');

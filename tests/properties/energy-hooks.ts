@@ -104,7 +104,10 @@ function pendulumHook(): EnergyHook {
   return {
     damped: false,
     channels: ['theta', 'omega'],
-    setup(model, p) {
+    setup(model, drawn) {
+      // The free pendulum's law: damping and the drive change the energy (their balance, with Ediss and Ein, is
+      // src/demos/pendulum/driven.test.ts's).
+      const p = { ...drawn, zeta: 0, drive: 0 };
       const T0 = 2 * Math.PI * Math.sqrt(num(p, 'L') / num(p, 'g'));
       const { T, motion } = model.derive(p).values;
       // A revolution takes T, its only time scale; a libration takes T ≥ T0 and passes the bottom at the

@@ -47,10 +47,10 @@ export function forcedDerived(q: ChainParams, forceOn: number, w: readonly numbe
   const { Omega, X } = chainFrf(q, forceOn, w);
   const frf: Record<string, readonly (number | null)[]> = { Omega };
   X.forEach((xi, i) => { frf[`X${i + 1}`] = xi; });
-  if (X.some((xi) => xi.includes(null))) notes.push('frf is null where Ω is exactly an undamped natural frequency (no steady amplitude).');
+  if (X.some((xi) => xi.includes(null))) notes.push('frf has no value where Ω is exactly an undamped natural frequency, or where the amplitude is beyond the doubles (no bounded steady amplitude).');
   const modes = chainDampedModes(q, w, shapes);
   if (!modes) notes.push('The damped eigenvalues could not be found to full accuracy here: zetaModal and wd are not given.');
-  else if (modes.wd.includes(null)) notes.push('A mode with ζ ≥ 1 does not oscillate: its wd is null.');
+  else if (modes.wd.includes(null)) notes.push('A mode with ζ ≥ 1 does not oscillate: it has no wd.');
   return { values: { frf, zetaModal: modes?.zeta ?? null, wd: modes?.wd ?? null }, notes };
 }
 
