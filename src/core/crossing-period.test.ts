@@ -28,7 +28,7 @@ describe('crossingPeriod', () => {
   });
   it("measures the pendulum's period as the model's elliptic-integral T at five amplitudes", () => {
     for (const deg of [10, 45, 90, 135, 170]) {
-      const p = { L: 3, g: 9.81, theta0: (deg * Math.PI) / 180, omega0: 0, tEnd: 40 };
+      const p = { L: 3, g: 9.81, theta0: (deg * Math.PI) / 180, omega0: 0, tEnd: 40, zeta: 0, drive: 0, Omega: 2 };
       const T = pendulum.derive(p).values.T!;
       const c = crossingPeriod(pendulum.solve(p), 'theta');
       expect(Math.abs(c.period! - T) / T).toBeLessThan(1e-8);
@@ -38,7 +38,7 @@ describe('crossingPeriod', () => {
     const cases = ref.cases.filter((c) => c.derived.period_exact_s !== undefined);
     expect(cases.length).toBeGreaterThanOrEqual(3);
     for (const rc of cases) {
-      const p = { ...rc.parameters, ...rc.initial_conditions, tEnd: 10 * rc.derived.period_exact_s! };
+      const p = { zeta: 0, drive: 0, Omega: 2, ...rc.parameters, ...rc.initial_conditions, tEnd: 10 * rc.derived.period_exact_s! };
       const c = crossingPeriod(pendulum.solve(p), 'theta');
       expect(Math.abs(c.period! - rc.derived.period_exact_s!) / rc.derived.period_exact_s!, rc.id).toBeLessThan(1e-8);
     }
