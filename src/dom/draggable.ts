@@ -22,6 +22,8 @@ export interface DragHandle {
   grab?(at: Point): (pt: Point) => number;
   /** The drag is over: the drawing may rescale. */
   release?(): void;
+  /** Added to the tooltip: what else the drag does ("with ω₀ = 0: a release from rest"). */
+  note?: string;
   /** The tooltip of a body with no key: why it cannot be dragged. */
   why?: string;
 }

@@ -38,13 +38,16 @@ export function curvePlot(container: HTMLElement, spec: CurvePlotSpec): PlotView
   // The dragged marker's knob: one element that stays (the markers are redrawn on every change), on top of them.
   const knob = drag ? svgEl('circle', { class: 'marker-knob drag-handle', r: 10 }, f.overlay) : null;
   let params: PlotData['params'] = {};
+  let derived: PlotData['derived'] = { values: {}, notes: [] };
   let fx = 1;
+  const value = drag?.value;
   const handles: DragHandle[] = drag && knob ? [{
-    el: knob, name: drag.name, key: drag.key, also: drag.also,
+    el: knob, name: drag.name, key: drag.key, also: drag.also, note: drag.note,
+    value: value && ((p) => value(p, derived)),
     // The value under the pointer on the axis as drawn now, keeping the grab's offset from the marker.
     grab: (at) => {
       const off = at.x - Number(knob.getAttribute('cx'));
-      return (pt) => { const x = f.x.invert(pt.x - off) / fx; return drag.fromX ? drag.fromX(x, params) : x; };
+      return (pt) => { const x = f.x.invert(pt.x - off) / fx; return drag.fromX ? drag.fromX(x, params, derived) : x; };
     },
   }] : [];
   return {
@@ -58,6 +61,7 @@ export function curvePlot(container: HTMLElement, spec: CurvePlotSpec): PlotView
       const ux = unitView('', spec.x.unit, data.units ?? SI_UNITS), uy = unitView('', spec.y.unit, data.units ?? SI_UNITS);
       fx = ux.factor;
       params = data.params;
+      derived = data.derived;
       const fy = uy.factor;
       const xd0 = spec.xDomain?.(data.params);
       const yd0 = spec.yDomain?.(data.params);
@@ -107,7 +111,7 @@ export function curvePlot(container: HTMLElement, spec: CurvePlotSpec): PlotView
       }
       markersG.dataset.count = String(markers.length);
       if (knob) {
-        const m = markers[0], x = m ? f.x(m.x * fx) : NaN, y = m ? f.y(m.y * fy) : NaN;
+        const m = markers.find((k) => !k.fixed), x = m ? f.x(m.x * fx) : NaN, y = m ? f.y(m.y * fy) : NaN;
         const on = Number.isFinite(x) && Number.isFinite(y);
         knob.style.display = on ? '' : 'none';
         if (on) setAttrs(knob, { cx: x, cy: y });

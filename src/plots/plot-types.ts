@@ -48,6 +48,23 @@ export interface Marker {
   label?: string;
   /** The series whose curve the marker is on: drawn in its colour (else the plots' marker colour). */
   series?: number;
+  /** A fixed point (r = 1, P and Q), never the dragged marker (markerDrag takes the first marker without it). */
+  fixed?: boolean;
+}
+
+/**
+ * The first marker of a curve plot that is not `fixed` can be dragged along the x axis to set `key` (its x is the key's value, or
+ * gives it by `fromX`: td = x·Tn, the mode nearest q), with `also` set together; the shell wires it like a
+ * scene's body (src/shell/drag-handles.ts). `value` is the key's value the marker shows where that is not the
+ * key itself (the chain marks the mode with the most energy); `note` is added to its tooltip.
+ */
+export interface MarkerDrag<P extends Params = Params, D extends DerivedValues = DerivedValues> {
+  key: string;
+  name: string;
+  also?: Params;
+  fromX?: (x: number, p: P, d: Derived<D>) => number;
+  value?: (p: P, d: Derived<D>) => number;
+  note?: string;
 }
 
 export interface CurvePlotSpec<P extends Params = Params, D extends DerivedValues = DerivedValues> {
@@ -60,11 +77,7 @@ export interface CurvePlotSpec<P extends Params = Params, D extends DerivedValue
   yLabel?: (p: P) => string;
   curves: (p: P, d: Derived<D>) => Curve[];
   markers?: (p: P, d: Derived<D>) => Marker[];
-  /**
-   * The first marker can be dragged along the x axis to set `key` (its x is the key's value, or gives it by
-   * `fromX`), with `also` set together; the shell wires it like a scene's body (src/shell/drag-handles.ts).
-   */
-  markerDrag?: { key: string; name: string; also?: Params; fromX?: (x: number, p: P) => number };
+  markerDrag?: MarkerDrag<P, D>;
   /** Vertical guide lines (e.g. natural frequencies). */
   guides?: (p: P, d: Derived<D>) => { x: number; label: string }[];
   xDomain?: (p: P) => [number, number];

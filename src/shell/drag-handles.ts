@@ -127,7 +127,7 @@ function wire(svg: SVGSVGElement, h: DragHandle, d: NumberParam | undefined, hos
     el.classList.toggle('locked', lock);
     if (lock) el.setAttribute('aria-disabled', 'true');
     else el.removeAttribute('aria-disabled');
-    title.textContent = lock ? msg.dragLocked(sym) : msg.dragHint(sym);
+    title.textContent = lock ? msg.dragLocked(sym) : `${msg.dragHint(sym)}${h.note ? ` ${h.note}` : ''}`;
   };
 }
 

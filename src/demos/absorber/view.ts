@@ -5,7 +5,7 @@
  */
 import './style.css';
 import type { Derived } from '../../core/demo-model.ts';
-import type { Marker } from '../../plots/plot-types.ts';
+import type { Marker, MarkerDrag } from '../../plots/plot-types.ts';
 import { defineView } from '../../shell/demo-view.ts';
 import { absorberSteady, fixedPoints } from '../../models/absorber.ts';
 import { absorberEnvelope } from '../../models/absorber-envelope.ts';
@@ -42,6 +42,9 @@ function drawingAmplitude(q: P): number {
 
 const R_AXIS = { label: 'Ω/ωp', unit: '' };
 
+/** The Ω marker of both response plots: at Ω/ωp on the axis, it sets Ω = (Ω/ωp)·ωp. */
+const markerDrag: MarkerDrag<P> = { key: 'Omega', name: 'Marker Ω', fromX: (x, q) => x * tuningOf(q).wp };
+
 export const absorberView = defineView({
   model: absorber,
   scene: absorberScene({
@@ -66,10 +69,11 @@ export const absorberView = defineView({
         const m = omegaMarker(q, 'X1');
         if (q.c2 > 0) {
           const { P, Q } = fixedPoints(q.mu, tuningOf(q).f);
-          m.push({ x: P.r, y: P.height, label: 'P' }, { x: Q.r, y: Q.height, label: 'Q' });
+          m.push({ x: P.r, y: P.height, label: 'P', fixed: true }, { x: Q.r, y: Q.height, label: 'Q', fixed: true });
         }
         return m;
       },
+      markerDrag,
       guides,
     },
     {
@@ -79,6 +83,7 @@ export const absorberView = defineView({
       yDomain: (p) => yDomain(p, 'X2'),
       curves: absorberCurves,
       markers: (p) => omegaMarker(p, 'X2'),
+      markerDrag,
       guides,
     },
   ],

@@ -33,6 +33,13 @@ export function markedMode(p: P, d: D): { r: number; why: string } {
   return { r: best + 1, why: 'most energy' };
 }
 
+/** The mode r (1-based) whose wavenumber is nearest q; NaN without modes or a finite q. */
+export function nearestMode(qs: readonly number[], q: number): number {
+  let best = -1;
+  qs.forEach((v, i) => { if (best < 0 || Math.abs(v - q) < Math.abs(qs[best] - q)) best = i; });
+  return best < 0 || !Number.isFinite(q) ? Number.NaN : best + 1;
+}
+
 export const chainView = defineView({
   model: chain,
   scene: chainScene(),
@@ -58,6 +65,11 @@ export const chainView = defineView({
           { x: [0, Math.PI], y: [2 * w0, 2 * w0], style: 'faint' },
           { x: tx, y: ty, style: { color: 'var(--series-3)', dash: '', width: 3 } },
         ];
+      },
+      // Dragging the marker along the curve starts the chain in the mode nearest the pointer's q.
+      markerDrag: {
+        key: 'r', name: 'Mode marker', also: { init: 'mode' }, note: 'It starts the chain in that mode.',
+        fromX: (x, _p, d) => nearestMode(d.values.q, x), value: (p, d) => markedMode(p, d).r,
       },
       markers: (p, d): Marker[] => {
         const { r, why } = markedMode(p, d);

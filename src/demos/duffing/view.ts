@@ -38,6 +38,8 @@ export const duffingView = defineView<P, DuffingDemoDerived>({
         if (p.sweep === 'on') g.push({ x: p.Omega2, label: 'Ω₂' });
         return g;
       },
+      // The marker at Ω sets Ω (the sweep's start).
+      markerDrag: { key: 'Omega', name: 'Marker Ω' },
       xDomain: (p) => [0, responseGrid(p).xMax],
       yDomain: (p) => [0, amplitudeTop(p, sweptFor(p))],
     },

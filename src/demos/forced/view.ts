@@ -51,7 +51,7 @@ export const forcedView = defineView<P, D>({
       markerDrag: { key: 'r', name: 'Marker' },
       curves: (p) => phaseCurves(rRange(p.r)[1], p.zeta, p.r),
       markers: (p, d) => {
-        const out: Marker[] = [{ x: 1, y: Math.PI / 2, label: 'r = 1: 90° for every ζ' }];
+        const out: Marker[] = [{ x: 1, y: Math.PI / 2, label: 'r = 1: 90° for every ζ', fixed: true }];
         const ph = d.values.phase;
         if (ph !== null) out.push({ x: p.r, y: ph });
         return out;

@@ -38,7 +38,7 @@ export const pendulumView = defineView({
         return [{ x: th, y: T / T0, label: `T/T₀ = ${formatValue(T / T0, 3)}` }];
       },
       // Dragging the marker sets a release from rest at that amplitude.
-      markerDrag: { key: 'theta0', name: 'Amplitude marker', also: { omega0: 0 } },
+      markerDrag: { key: 'theta0', name: 'Amplitude marker', also: { omega0: 0 }, note: 'It also sets ω₀ = 0: a release from rest at that amplitude.' },
       xDomain: () => [0, Math.PI],
       yDomain: periodYDomain,
     },

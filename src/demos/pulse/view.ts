@@ -59,6 +59,8 @@ export const pulseView = defineView({
         // A step has no duration (td/Tn is null): its spectrum is flat, and there is no point to mark.
         return r === null || u === null ? [] : [{ x: r, y: u, label: `peak |u| = ${formatValue(u, 3)}` }];
       },
+      // The marker sets td = (td/Tn)·Tn at the current Tn (a step has no td, and no marker).
+      markerDrag: { key: 'td', name: 'Marker td/Tn', fromX: (x, _p, d) => x * (d.values.Tn ?? Number.NaN) },
       yDomain: () => [0, 2.1],
     },
   ],

@@ -111,6 +111,8 @@ export const quarterCarView = defineView({
       kind: 'curve', id: 'frf', title: 'Frequency response',
       x: { label: 'Ω', unit: 'rad/s', scale: 'log' }, y: { label: '|Y/U|, |X/U|', unit: '', scale: 'log' },
       xDomain: () => FRF_RANGE,
+      // The Ω marker (the sine road's only) sets the road frequency.
+      markerDrag: { key: 'Omega', name: 'Marker Ω', note: 'It is shown for the sine road.' },
       curves: (_p, d): Curve[] => {
         const f = d.values.frf;
         return [{ x: f.Omega, y: plotted(f.Y), label: 'body' }, { x: f.Omega, y: plotted(f.X), label: 'wheel' }];
