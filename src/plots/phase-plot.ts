@@ -7,6 +7,7 @@ import type { PhasePlotSpec } from './plot-types.ts';
 import type { PlotData, PlotView } from './plot-view.ts';
 import { unitView, SI_UNITS } from '../core/display-units.ts';
 import { timeRows } from './table-rows.ts';
+import { nearestOnPath, timeAtSpot } from './nearest-on-path.ts';
 
 export function phasePlot(container: HTMLElement, spec: PhasePlotSpec): PlotView {
   const f = createPlotFrame(container, spec.title, spec.x, spec.y);
@@ -14,12 +15,25 @@ export function phasePlot(container: HTMLElement, spec: PhasePlotSpec): PlotView
   const extraG = svgEl('g', { class: 'extra' }, f.marks);
   const st = seriesStyle(0);
   const path = svgEl('path', { class: 'series', stroke: st.color, 'stroke-width': st.width, fill: 'none' }, f.marks);
-  const dot = svgEl('circle', { r: 5, class: 'cursor-dot', fill: st.color }, f.overlay);
+  const dot = svgEl('circle', { r: 5, class: 'cursor-dot dot-scrub', fill: st.color }, f.overlay);
   let last: PlotData | null = null;
   let fx = 1, fy = 1;
   return {
     id: spec.id,
     root: f.root,
+    dot: {
+      el: dot,
+      // Dragging the dot along its path: the path's point nearest the pointer (in the SVG's units), and its time.
+      timeNear(clientX, clientY) {
+        const m = f.svg.getScreenCTM();
+        if (!m || !last) return null;
+        const p = new DOMPoint(clientX, clientY).matrixTransform(m.inverse());
+        const xs = Array.from(last.sampled.values[spec.x.channel], (v) => f.x(v * fx));
+        const ys = Array.from(last.sampled.values[spec.y.channel], (v) => f.y(v * fy));
+        const spot = nearestOnPath(xs, ys, p.x, p.y);
+        return spot && timeAtSpot(last.sampled.t, spot);
+      },
+    },
     update(data) {
       last = data;
       const xs = data.sampled.values[spec.x.channel];

@@ -22,6 +22,8 @@ export interface PlotView {
   cursor(frame: Frame): void;
   /** Draggable markers (a curve plot's markerDrag), for the shell to wire. */
   handles?: DragHandle[];
+  /** A phase portrait: its cursor's dot, and the time of the path's point nearest a screen point (null: none). */
+  dot?: { el: SVGGraphicsElement; timeNear(clientX: number, clientY: number): number | null };
   /** A time plot: the time (s) under a screen x (clientX), inside the plotted run; null off its time axis. */
   timeAt?(clientX: number): number | null;
   /** Rows for the plot's data-table view and CSV/SVG export: a header and numbers. */

@@ -49,7 +49,7 @@ function svgPoint(svg: SVGSVGElement, e: PointerEvent): Point {
 }
 
 /** The floating value beside the pointer (one per page; hidden between drags). */
-interface Tip { show(text: string, x: number, y: number): void; hide(): void }
+export interface Tip { show(text: string, x: number, y: number): void; hide(): void }
 
 function valueTip(): Tip {
   const el = document.createElement('output');
@@ -71,9 +71,14 @@ function valueTip(): Tip {
 
 let tip: Tip | null = null;
 
-export function installDragHandles(svg: SVGSVGElement, handles: readonly DragHandle[], descs: readonly ParamDesc[], host: DragHost): () => void {
+/** The page's one value tip (the phase dot's drag shows t in it too). */
+export function dragTip(): Tip {
   tip ??= valueTip();
-  const shownTip = tip;
+  return tip;
+}
+
+export function installDragHandles(svg: SVGSVGElement, handles: readonly DragHandle[], descs: readonly ParamDesc[], host: DragHost): () => void {
+  const shownTip = dragTip();
   const refreshers = handles.map((h) => wire(svg, h, descs.find((d): d is NumberParam => d.kind === 'number' && d.key === h.key), host, shownTip));
   if (handles.some((h) => h.key)) svg.setAttribute('role', 'group');
   const refresh = (): void => { for (const r of refreshers) r(); };

@@ -36,6 +36,7 @@ import { recompute, redrawPlots, showFrame, type BoundViews, type Solved } from 
 import { reportedFrame, type DemoHandle } from './demo-handle.ts';
 import { installDragHandles, type DragHost } from './drag-handles.ts';
 import { installPlotScrub } from './plot-scrub.ts';
+import { installDotScrub } from './dot-scrub.ts';
 
 export type { DemoHandle } from './demo-handle.ts';
 
@@ -175,8 +176,13 @@ export function mountDemo(view: AnyView): DemoHandle {
     return svg && v.handles?.length ? installDragHandles(svg, v.handles, model.params, dragHost) : () => {};
   });
   const refreshHandles = (): void => { for (const r of refreshers) r(); };
-  store.subscribe((_, changed) => { if (changed.has('params')) refreshHandles(); });
-  installPlotScrub(plots, (nt) => { clock.pause(); showTime(nt); });
+  const scrubTo = (nt: number): void => { clock.pause(); showTime(nt); showClock(); };
+  installPlotScrub(plots, scrubTo);
+  const refreshDots = installDotScrub(plots, { t: () => solved.t, tEnd: () => solved.traj.tReached, seek: scrubTo });
+  store.subscribe((_, changed) => {
+    if (changed.has('params')) refreshHandles();
+    if (changed.has('params') || changed.has('time')) refreshDots();
+  });
   if (parsed.state.t !== null && parsed.state.t > solved.traj.tReached) {
     notices.set('url', [...parsed.notices, msg.timeClamped(parsed.state.t, solved.traj.tReached)]);
   }

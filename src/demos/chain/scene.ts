@@ -17,8 +17,7 @@ import { lengthText, niceLength } from '../../scene/nice-length.ts';
 import { setAttrs, svgEl } from '../../dom/svg.ts';
 import { SLIDER_N, type ChainDerivedValues, type ChainParams } from './definition.ts';
 import { startContent } from './start-content.ts';
-import { initialShape } from '../../models/uniform-chain-init.ts';
-import { alongAxis, draggable, scaleHold } from '../../scene/drag-handle.ts';
+import { massHandles } from './mass-handles.ts';
 
 const W = 760, H = 232;
 const LEFT = 58, RIGHT = W - 58; // the wall faces
@@ -100,15 +99,9 @@ export function chainScene(): SceneSpec<P, ChainDerivedValues> {
       const bar = scaleBar(stage);
       const barLabel = label(stage, 'rest-mark');
 
-      // Each block sets the start "mass j displaced alone" (init = mass, j, amp), from where it is drawn.
-      const hold = scaleHold();
-      const drawnAt: number[] = [];
-      blocks.forEach((b, i) => draggable(stage, {
-        el: b.g, name: `Mass ${i + 1}`, key: 'amp', also: { init: 'mass', j: i + 1 },
-        value: (p) => initialShape(p as P)[i] ?? 0,
-        grab: (at) => { const x = alongAxis(layout.rest(i + 1), hold.hold(), drawnAt[i] ?? layout.rest(i + 1), at.x); return (pt) => x(pt.x); },
-        release: () => hold.free(),
-      }));
+      // Each block and bead sets the start "mass j displaced alone" (mass-handles.ts).
+      let transverse = false;
+      const drag = massHandles(stage, blocks.map((b) => b.g), beads, { rest: (i) => layout.rest(i), transverse: () => transverse, midY: MID_Y });
       let layoutKey = '';
       let watched = -1;
       let layout = chainLayout(1, 'fixed-fixed');
@@ -161,7 +154,8 @@ export function chainScene(): SceneSpec<P, ChainDerivedValues> {
         const blocksOn = view === 'longitudinal' && N <= SLIDER_N;
         const bw = Math.min(56, 0.45 * a), bh = Math.min(60, Math.max(20, 0.9 * a));
         const maxPx = view === 'transverse' ? TRANS_MAX : blocksOn ? 0.35 * (a - bw) : 0.4 * a * drawn.gap;
-        const s = hold.use(PX_PER_M * displayGain(startContent(p, d).bound, maxPx, PX_PER_M));
+        transverse = view === 'transverse';
+        const s = drag.scale(PX_PER_M * displayGain(startContent(p, d).bound, maxPx, PX_PER_M));
         const w = Math.min(Math.max(1, p.watch), N) - 1;
         if (w !== watched) {
           if (watched >= 0) { blocks[watched]?.g.classList.remove('watched'); beads[watched].classList.remove('watched'); }
@@ -184,7 +178,7 @@ export function chainScene(): SceneSpec<P, ChainDerivedValues> {
             const right = last ? RIGHT : bx - bw / 2;
             springs[i].setAttribute('d', springPath(left, ys, right, ys, coils, sw, Math.min(8, sl / 5)));
             if (dashed) dashpots[i].set(left, cy + bh * 0.25, right, cy + bh * 0.25, sl);
-            if (!last) drawnAt[i] = bx;
+            if (!last) drag.blockAt[i] = bx;
             if (!last) blocks[i].g.setAttribute('transform', `translate(${bx.toFixed(2)} ${cy.toFixed(2)})`);
             left = bx + bw / 2;
           }
@@ -195,6 +189,7 @@ export function chainScene(): SceneSpec<P, ChainDerivedValues> {
             const bx = rest(n) + f[X_KEYS[i]] * s;
             beads[i].setAttribute('cx', bx.toFixed(2));
             beads[i].setAttribute('cy', String(MID_Y + 40));
+            drag.beadAt[i] = bx;
             line += ` L${bx.toFixed(2)} ${MID_Y + 40}`;
             tk += `M${bx.toFixed(2)} ${MID_Y + 8}v20`;
           }
@@ -207,6 +202,7 @@ export function chainScene(): SceneSpec<P, ChainDerivedValues> {
             const bx = rest(i + 1), by = MID_Y - f[X_KEYS[i]] * s;
             beads[i].setAttribute('cx', bx.toFixed(2));
             beads[i].setAttribute('cy', by.toFixed(2));
+            drag.beadAt[i] = by;
             line += ` L${bx.toFixed(2)} ${by.toFixed(2)}`;
           }
           if (ends === 'fixed-fixed') line += ` L${RIGHT} ${MID_Y}`;
