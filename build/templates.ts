@@ -62,10 +62,11 @@ ${footer()}`;
 }
 
 /** The "Try this" prompts, in the HTML (src/shell/teaching-panel.ts wires each button to its prompt's setting). */
-function tryThis(tries: NonNullable<DemoText['tryThis']>): string {
-  if (!tries.length) return '';
+function tryThis(tries: NonNullable<DemoText['tryThis']>, drag?: string): string {
+  if (!tries.length && !drag) return '';
+  const hint = drag ? `<p class="try-drag">${esc(drag)}</p>` : '';
   const items = tries.map((tt, i) => `<li><p>${esc(tt.text)}</p><button type="button" class="btn btn-try" data-try="${i}">${msg.setItUp}</button></li>`).join('');
-  return `<section class="try-this" aria-labelledby="try-h"><h2 id="try-h">${msg.tryThis}</h2><ol class="try-list">${items}</ol></section>`;
+  return `<section class="try-this" aria-labelledby="try-h"><h2 id="try-h">${msg.tryThis}</h2>${hint}${items ? `<ol class="try-list">${items}</ol>` : ''}</section>`;
 }
 
 export function demoBody(model: DemoModel): string {
@@ -90,7 +91,7 @@ export function demoBody(model: DemoModel): string {
       <div id="scene" class="scene"></div>
       <div id="transport" class="transport"></div>
       <div id="plots" class="plots"></div>
-      <div id="teaching" class="teaching">${tryThis(t.tryThis ?? [])}</div>
+      <div id="teaching" class="teaching">${tryThis(t.tryThis ?? [], t.drag)}</div>
     </section>
     <aside class="info">
       <section class="readouts-box" aria-labelledby="readouts-h"><h2 id="readouts-h">${msg.results}</h2><div id="readouts"></div></section>

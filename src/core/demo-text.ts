@@ -43,6 +43,8 @@ export interface DemoText {
   /** Where the 2012 CDF original was wrong or limited, and what we do instead (HTML with $TeX$). */
   differences: readonly string[];
   tryThis?: readonly TryThis[];
+  /** What the drawing and the plots let you drag on this page, said first in "Try this" (plain text). */
+  drag?: string;
   /** Instructor note: learning goals and a suggested assignment (HTML). */
   instructor?: string;
   /** The note's assignment, from which its link is built (required with `instructor`: a unit test checks it). */

@@ -1,30 +1,25 @@
 import { describe, expect, it } from 'vitest';
-import { nearestOnPath, timeAtSpot } from './nearest-on-path.ts';
+import { nearestOnPath } from './nearest-on-path.ts';
 
 describe('nearestOnPath', () => {
-  it('projects onto the nearest segment and interpolates its time', () => {
-    // An L: (0,0) → (10,0) → (10,10), sampled at t = 0, 1, 2.
-    const xs = [0, 10, 10], ys = [0, 0, 10], t = [0, 1, 2];
-    const a = nearestOnPath(xs, ys, 3, 1)!;
-    expect(a.i).toBe(0);
-    expect(timeAtSpot(t, a)).toBeCloseTo(0.3, 12);
-    const b = nearestOnPath(xs, ys, 12, 7.5)!;
-    expect(b.i).toBe(1);
-    expect(timeAtSpot(t, b)).toBeCloseTo(1.75, 12);
-    expect(b.d2).toBeCloseTo(4, 12);
+  it('finds the nearest sample', () => {
+    // An L: (0,0) → (10,0) → (10,10) in steps of 1.
+    const xs = [...Array.from({ length: 11 }, (_, i) => i), ...Array.from({ length: 10 }, () => 10)];
+    const ys = [...Array.from({ length: 11 }, () => 0), ...Array.from({ length: 10 }, (_, i) => i + 1)];
+    expect(nearestOnPath(xs, ys, 3.2, 1)).toBe(3);
+    expect(nearestOnPath(xs, ys, 12, 7.4)).toBe(17);
+    expect(nearestOnPath(xs, ys, -5, -5)).toBe(0);
   });
-  it('picks the closer of two passes of a loop, and clamps past the ends', () => {
-    // A circle, sampled densely: the point (0, 1.2) is nearest the top, at a quarter turn.
-    const n = 400, t = Array.from({ length: n + 1 }, (_, i) => i / n);
-    const xs = t.map((s) => Math.cos(2 * Math.PI * s)), ys = t.map((s) => Math.sin(2 * Math.PI * s));
-    expect(timeAtSpot(t, nearestOnPath(xs, ys, 0, 1.2)!)).toBeCloseTo(0.25, 6);
-    expect(timeAtSpot([0, 1], nearestOnPath([0, 1], [0, 0], -5, 0)!)).toBe(0);
-    expect(timeAtSpot([0, 1], nearestOnPath([0, 1], [0, 0], 5, 0)!)).toBe(1);
+  it('takes the nearer of two passes of a loop', () => {
+    // A circle sampled at 400 points: (0, 1.2) is nearest the top, a quarter turn in; (0, -1.2) three quarters.
+    const a = Array.from({ length: 401 }, (_, i) => (2 * Math.PI * i) / 400);
+    const xs = a.map(Math.cos), ys = a.map(Math.sin);
+    expect(nearestOnPath(xs, ys, 0, 1.2)).toBe(100);
+    expect(nearestOnPath(xs, ys, 0, -1.2)).toBe(300);
   });
-  it('skips the points that are not finite, and has no answer without any', () => {
-    const s = nearestOnPath([0, Number.NaN, 10], [0, 0, 0], 9, 0)!;
-    expect(s.i).toBe(2);
-    expect(nearestOnPath([Number.NaN], [1], 0, 0)).toBeNull();
-    expect(nearestOnPath([], [], 0, 0)).toBeNull();
+  it('skips samples that are not finite, and has none without any', () => {
+    expect(nearestOnPath([0, Number.NaN, 10], [0, 0, 0], 9, 0)).toBe(2);
+    expect(nearestOnPath([Number.NaN], [1], 0, 0)).toBe(-1);
+    expect(nearestOnPath([], [], 0, 0)).toBe(-1);
   });
 });

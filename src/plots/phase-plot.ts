@@ -7,7 +7,7 @@ import type { PhasePlotSpec } from './plot-types.ts';
 import type { PlotData, PlotView } from './plot-view.ts';
 import { unitView, SI_UNITS } from '../core/display-units.ts';
 import { timeRows } from './table-rows.ts';
-import { nearestOnPath, timeAtSpot } from './nearest-on-path.ts';
+import { nearestOnPath } from './nearest-on-path.ts';
 
 export function phasePlot(container: HTMLElement, spec: PhasePlotSpec): PlotView {
   const f = createPlotFrame(container, spec.title, spec.x, spec.y);
@@ -30,8 +30,8 @@ export function phasePlot(container: HTMLElement, spec: PhasePlotSpec): PlotView
         const p = new DOMPoint(clientX, clientY).matrixTransform(m.inverse());
         const xs = Array.from(last.sampled.values[spec.x.channel], (v) => f.x(v * fx));
         const ys = Array.from(last.sampled.values[spec.y.channel], (v) => f.y(v * fy));
-        const spot = nearestOnPath(xs, ys, p.x, p.y);
-        return spot && timeAtSpot(last.sampled.t, spot);
+        const i = nearestOnPath(xs, ys, p.x, p.y);
+        return i < 0 ? null : last.sampled.t[i];
       },
     },
     update(data) {

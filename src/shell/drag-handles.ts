@@ -25,7 +25,7 @@ export interface DragHost {
   end(changed: boolean, wasPlaying: boolean): void;
 }
 
-const KEY_STEPS: Readonly<Record<string, number>> = { ArrowRight: 1, ArrowUp: 1, ArrowLeft: -1, ArrowDown: -1, PageUp: 10, PageDown: -10 };
+export const KEY_STEPS: Readonly<Record<string, number>> = { ArrowRight: 1, ArrowUp: 1, ArrowLeft: -1, ArrowDown: -1, PageUp: 10, PageDown: -10 };
 
 const SUBSCRIPT = '₀₁₂₃₄₅₆₇₈₉';
 
@@ -49,7 +49,7 @@ function svgPoint(svg: SVGSVGElement, e: PointerEvent): Point {
 }
 
 /** The floating value beside the pointer (one per page; hidden between drags). */
-export interface Tip { show(text: string, x: number, y: number): void; hide(): void }
+interface Tip { show(text: string, x: number, y: number): void; hide(): void }
 
 function valueTip(): Tip {
   const el = document.createElement('output');
@@ -71,14 +71,9 @@ function valueTip(): Tip {
 
 let tip: Tip | null = null;
 
-/** The page's one value tip (the phase dot's drag shows t in it too). */
-export function dragTip(): Tip {
-  tip ??= valueTip();
-  return tip;
-}
-
 export function installDragHandles(svg: SVGSVGElement, handles: readonly DragHandle[], descs: readonly ParamDesc[], host: DragHost): () => void {
-  const shownTip = dragTip();
+  tip ??= valueTip();
+  const shownTip = tip;
   const refreshers = handles.map((h) => wire(svg, h, descs.find((d): d is NumberParam => d.kind === 'number' && d.key === h.key), host, shownTip));
   if (handles.some((h) => h.key)) svg.setAttribute('role', 'group');
   const refresh = (): void => { for (const r of refreshers) r(); };

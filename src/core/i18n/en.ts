@@ -86,8 +86,7 @@ export const en = {
   valueIn: (label: string, sym: string, unit: string) => `${label} (${sym}) value${unit ? ` in ${unit}` : ''}`,
   dragName: (body: string, label: string, sym: string) => `${body}: ${label} (${sym})`,
   dragHint: (sym: string) => `Drag to set ${sym}, or focus and use the arrow keys (Shift: ten steps). It then plays from t = 0.`,
-  dotName: (plot: string) => `${plot}: the dot at the current time (t)`,
-  dotHint: 'Drag the dot along its path to move t, or focus it and use the arrow keys (Shift: ten steps).',
+  dotHint: 'Drag the dot along its path, or use the arrow keys, to move t.',
   dragLocked: (sym: string) => `${sym} is fixed by this assignment: it cannot be dragged.`,
 };
 

@@ -40,6 +40,7 @@ export const baseText: DemoText = {
     'The original fixed the base frequency at $\\Omega = 0.5\\,\\omega_n$, so resonance and isolation could not be seen at all. Here $r = \\Omega/\\omega_n$ is a slider from 0 to 4 (up to 100 typed in), and the transmissibility and phase curves show every $r$ at once.',
     'The original\'s stiffness slider started at 0 and defaulted there: $\\omega_n = 0$, so its base frequency $0.5\\,\\omega_n$ was 0 too, and at its defaults neither the base nor the block moved. Here $k = 100$ N/m ($\\omega_n = 10$ rad/s) and the base shakes as soon as the page opens.',
   ],
+  drag: 'Drag the block to set x₀, the marker on the transmissibility or phase curve to set r, or along a time plot to move the time. Focused, each moves with the arrow keys.',
   tryThis: [
     {
       text: 'At r = 1.41 (≈ √2), predict TR for ζ = 0.05 and for ζ = 0.5. Then move the damping slider and watch the marker on the transmissibility plot.',

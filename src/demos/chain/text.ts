@@ -45,6 +45,7 @@ export const chainText: DemoText = {
   differences: [
     'Not in the original 2012 set: it adds a chain of any number of equal masses (1 to 200), its dispersion relation against the string\'s straight line, the energy in each mode and the step from the two- and three-mass chains toward the vibrating string.',
   ],
+  drag: 'Drag a mass (a block or a bead) to start with that mass displaced alone, or drag the marker along the dispersion curve to start in the mode under it. Focused, each moves with the arrow keys.',
   tryThis: [
     {
       text: 'The frequency table\'s ratio column is ωᵣ / (√(k/m)·qᵣ): 1 would be the string\'s own frequency. Predict how many masses you need before the lowest five modes are all within 1 % of the string\'s (0.99 or more). Raise N and watch the column; you may have to type N beyond the slider.',

@@ -39,6 +39,7 @@ export const coupledPendulumsText: DemoText = {
     'The original labelled the angles in metres; they are angles, in radians.',
     'The nonlinear model (large angles), the energy plot, the beat period and the coupling ratio are new; g is 9.81 m/s² by default (the original used 9.8).',
   ],
+  drag: 'Drag either bob to set its start angle (θ₁₀, θ₂₀), or drag along a time plot to move the time. A focused bob moves with the arrow keys.',
   tryThis: [
     { text: 'Beats: pendulum 2 starts swinging, pendulum 1 at rest. Predict when pendulum 2 stops and pendulum 1 has all the energy; check against half the beat period in Results. The run lasts one whole beat and a little more: watch the energy come back.', params: BEATS },
     { text: 'Double the spring (k = 0.2 N/m). Does the energy pass across twice as fast? Compare the beat period with the one for k = 0.1 N/m.', params: { ...BEATS, k: 0.2 } },

@@ -32,6 +32,7 @@ export const freeText: DemoText = {
     'The original\'s damping coefficient was $1.5\\times$ its slider value times $2\\sqrt{km}$, so its "% of critical damping" was off by a factor 1.5 everywhere (the end of its slider was 150 % of critical). Here $\\zeta$ is exactly $c/(2\\sqrt{km})$.',
     'The original opened with $x_0 = v_0 = 0$, so nothing moved. Here the block starts displaced and moves at once.',
   ],
+  drag: 'Drag the block to set x₀, drag along the x(t) plot to move the time, and drag the dot of the phase portrait along its path. Focused, each moves with the arrow keys.',
   tryThis: [
     { text: 'Predict: if you make the mass four times larger, what happens to the period? Press the button, then play to check.', params: { m: 20, k: 200, zeta: 0.05 } },
     { text: 'Set ζ = 1 (critical damping). Does the block cross the rest position? Now give it a large initial velocity towards the wall.', params: { zeta: 1, x0: 0.05, v0: -1 } },

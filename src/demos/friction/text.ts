@@ -43,6 +43,7 @@ export const frictionText: DemoText = {
   differences: [
     'Not in the original 2012 set: it adds dry (Coulomb) friction, its linear decay by $4x_f$ per cycle, the stick band $\\pm x_f$ and the equivalent viscous damping for comparison.',
   ],
+  drag: 'Drag the block to set x₀, drag the dot of the phase portrait along its path, or drag along the friction force plot to move the time. Focused, each moves with the arrow keys.',
   tryThis: [
     {
       text: 'With μ = 0.05 the block sticks after n = 4 half-cycles (read it in the results). Each half-cycle takes 2xf = 2μmg/k off the swing. Predict n when you double μ to 0.1, then drag the μ slider and check. Where does it stop, and why at the same place?',

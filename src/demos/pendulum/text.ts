@@ -42,6 +42,7 @@ export const pendulumText: DemoText = {
     'The original labelled its initial-velocity control in m/s, but the quantity is an angular velocity in rad/s. Here $\\omega_0$ is in rad/s (or °/s under Display).',
     'The original\'s initial velocity could not go negative, so the pendulum could only be launched one way. Here $\\omega_0$ runs from −10 to 10 rad/s, and the pendulum can be sent over the top in either direction.',
   ],
+  drag: 'Drag the bob to set θ₀, the marker on the T/T₀ curve to release it from rest at that amplitude, or the phase portrait\'s dot along its path. Focused, each moves with the arrow keys.',
   tryThis: [
     {
       text: 'Released from 90°, the exact period T is 18 % longer than T₀, so in each period T the dashed small-angle ghost completes 1.18 of its own. Predict after how many periods T the ghost is half a period ahead (the two then swing in opposite directions), then play to check.',

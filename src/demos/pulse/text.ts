@@ -46,6 +46,7 @@ export const pulseText: DemoText = {
     'The original\'s rectangular page opened with a pulse duration of 0, so there was no load and nothing happened. Here $t_d = 2$ s and the block moves at once.',
     'The original\'s ramp had a slope of 1 N/s, so its final load was $t_d$ newtons and changing the duration changed the load. Here the ramp reaches $F_0$ at $t_d$ and holds it.',
   ],
+  drag: 'Drag the td/Tn marker along the shock spectrum to set the pulse duration td, or drag along a time plot to move the time. The block starts from rest, so it cannot be dragged.',
   tryThis: [
     {
       text: 'Here Tn ≈ 1.00 s and a rectangular pulse lasts td = 0.25 s. Predict the peak: 2 sin(π td/Tn) ≈ 1.41. Then try td = 0.5 s and 2 s: can the peak ever exceed 2?',

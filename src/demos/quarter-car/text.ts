@@ -55,6 +55,7 @@ export const quarterCarText: DemoText = {
     'The original\'s road amplitude was fixed at 1 m, which, for its car, would lift a real wheel off the road at most frequencies above about 3 rad/s. Here $Z$ is a parameter (5 cm by default), and the page says when and where the tire would leave the road.',
     'The original opened at $\\Omega = 0$, so nothing moved. Here the default is $\\Omega = 3$ rad/s and the car moves at once.',
   ],
+  drag: 'On the sine road, drag the Ω marker along the frequency response to set the road frequency; drag along a time plot to move the time. The car starts from rest, so it cannot be dragged.',
   tryThis: [
     {
       text: 'The body\'s natural frequency ω₁ is about 6 rad/s. Predict: driven at Ω = 6 rad/s, does the body move more or less than the road\'s 5 cm? Check on the displacement plot and find the same point on the frequency response.',

@@ -22,6 +22,7 @@ export const threeDofText: DemoText = {
     'The original\'s plot for block 2 showed block 3 again (a variable was overwritten), so the motion of block 2 was never shown. Here every block has its own curve in each plot, in its own colour and dash.',
     'The original had no damping; here $c_1$, $c_2$, $c_3$ can be set (they default to 0). The natural frequencies, mode shapes, "start in mode r" buttons and initial velocities are new.',
   ],
+  drag: 'Drag any block to set its start (x₁₀, x₂₀, x₃₀), or drag along a time plot to move the time. A focused block moves with the arrow keys.',
   tryThis: [
     { text: 'This start is mode 2. Predict which block moves least, and whether blocks 1 and 3 move together or against each other. Then play.', params: { x10: 0.1, x20: 0.0445, x30: -0.0802, v10: 0, v20: 0, v30: 0 } },
     { text: 'Push only block 2, the one the original never showed. Which modes does this start excite (see the energy column)?', params: { x10: 0, x20: 0.1, x30: 0, v10: 0, v20: 0, v30: 0 } },

@@ -23,6 +23,7 @@ export const twoDofText: DemoText = {
     'The original\'s second equation of motion had $c_1$ where $c_2$ belongs. A dashpot between the blocks pushes them equally and oppositely, so the same $c_2$ must appear in both equations; with $c_1 \\ne c_2$ the original solved a system that no arrangement of dashpots makes. Here both equations use $c_2$ for the dashpot between the blocks.',
     'The natural frequencies, the mode shapes and a "start in mode r" button are new; the original showed only the time histories. Initial velocities are parameters too.',
   ],
+  drag: 'Drag either block to set its start (x₁₀, x₂₀), or drag along a time plot to move the time. A focused block moves with the arrow keys.',
   tryThis: [
     { text: 'Only block 1 is pushed. Predict: will the motion ever repeat exactly? Look at the energy column of the mode table: this start mixes both modes, and ω₂/ω₁ = 2.618… is not a ratio of whole numbers.', params: { x10: 0.1, x20: 0, v10: 0, v20: 0, c1: 0, c2: 0 } },
     { text: 'This start is mode 1 (x₁₀ : x₂₀ = 0.618 : 1). Predict the ratio x₁/x₂ at t = 7 s, then scrub there and read the plot. Try "Start in mode 2" as well.', params: { x10: 0.0618, x20: 0.1, v10: 0, v20: 0, c1: 0, c2: 0 } },
