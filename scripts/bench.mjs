@@ -8,7 +8,7 @@
 //    the CLI (Node 20 cannot run .ts), rebuilt only when a source is newer than the bundle.
 // 3. Serves the build over http with scripts/serve-dist.mjs on a free port, runs tests/bench/main.ts, prints the
 //    tables, writes bench/results.json (--out=FILE) and, with --readme, the README's "Benchmark" section.
-// Options: --only=size,latency,animation,load,wp,heavy  --pages=free,beam  --changes=200  --anim-seconds=5
+// Options: --only=size,latency,drag,animation,load,wp,heavy  --pages=free,beam  --changes=200  --anim-seconds=5
 //          --loads=3  --profile (unminified build in <dist>-profile, profiles where a budget is over)
 //          --deadline=570 (seconds: no new page is started late enough to push the run past about this)
 import { spawn, spawnSync } from 'node:child_process';
@@ -146,12 +146,12 @@ function writeReadme(section) {
   log('README.md: Benchmark section written');
 }
 
-const phases = (args.only ?? 'size,latency,animation,load,wp,heavy').split(',').map((s) => s.trim()).filter(Boolean);
+const phases = (args.only ?? 'size,latency,drag,animation,load,wp,heavy').split(',').map((s) => s.trim()).filter(Boolean);
 const buildInfo = ensureBuild(args.build ?? 'auto');
 const profileDist = args.profile === 'true' ? ensureProfileBuild() : undefined;
 const bundle = await ensureBundle();
 const { runBench, textReport, markdownSection } = await import(pathToFileURL(bundle).href);
-const server = phases.some((p) => ['latency', 'animation', 'load'].includes(p)) ? await serve(dist) : null;
+const server = phases.some((p) => ['latency', 'drag', 'animation', 'load'].includes(p)) ? await serve(dist) : null;
 let results;
 try {
   results = await runBench({

@@ -11,6 +11,7 @@ import type {} from '../../src/shell/start-demo.ts';
 import { findDemo } from '../../src/demos/registry.ts';
 import { instrumentPage } from './page-instrument.ts';
 import { measureLatency } from './browser-latency.ts';
+import { measureDrags } from './browser-drag.ts';
 import { measureAnimation } from './browser-animation.ts';
 import { measureLoad } from './browser-load.ts';
 import { startProfile, stopProfile } from './browser-profile.ts';
@@ -22,6 +23,8 @@ export const ARGS = ['--no-sandbox', '--disable-gpu', '--disable-dev-shm-usage',
   '--disable-component-update', '--disable-sync', '--no-first-run'];
 export const VIEWPORT = { width: 1280, height: 860 };
 export const THROTTLE = 4;
+/** Pointer moves per drag (a multiple of 16: the drag ends where it started). */
+const DRAG_MOVES = 48;
 
 async function open(ctx: BrowserContext, url: string): Promise<Page> {
   const page = await ctx.newPage();
@@ -59,7 +62,7 @@ export async function benchPage(browser: Browser, o: BenchOptions, id: string, r
   const file = `${pathToFileURL(resolve(o.dist)).href}/${id}.html?t=0`;
   try {
     // One page for both latency runs and the playback: each run leaves the sliders where it found them.
-    const page = res.demo && (o.phases.includes('latency') || o.phases.includes('animation')) ? await open(ctx, http) : null;
+    const page = res.demo && (['latency', 'drag', 'animation'] as const).some((x) => o.phases.includes(x)) ? await open(ctx, http) : null;
     const cdp = page ? await ctx.newCDPSession(page) : null;
     if (page && cdp && o.phases.includes('latency')) {
       const latencyMs = Math.max(8000, budgetMs - 15_000);
@@ -73,6 +76,11 @@ export async function benchPage(browser: Browser, o: BenchOptions, id: string, r
       for (const run of [normal.run, throttled.run]) {
         if (run.cut) res.notes.push(`${id}: the ${run.throttle}× run stopped after ${run.changes} of ${o.changes} changes (its share of the run's time on this machine)`);
       }
+    }
+    if (page && cdp && o.phases.includes('drag')) {
+      res.drag = await measureDrags(page, cdp, DRAG_MOVES);
+      const say = (d: typeof res.drag.object): string => (d ? `${d.key} frame p95 ${d.frame.p95.toFixed(1)} ms, next frame ${(100 * d.nextFrame).toFixed(0)} % (${d.frame.n} of ${d.moves})` : 'none');
+      o.log(`  ${id}: drag body ${say(res.drag.object)}; marker ${say(res.drag.marker)}`);
     }
     if (page && cdp && o.phases.includes('animation')) {
       o.log(`  ${id}: animation`);

@@ -48,6 +48,7 @@ function verdicts(r: Results): Verdict[] {
       v.push(verdict(BUDGETS.sync, p.page, sig(p.latency.normal.sync.p95)));
       v.push(verdict(BUDGETS.sync4x, p.page, sig(p.latency.throttled.sync.p95)));
     }
+    for (const d of [p.drag?.object, p.drag?.marker]) if (d) v.push(verdict(BUDGETS.drag, `${p.page} (${d.key})`, sig(d.update.p95)));
     if (p.animation) v.push(verdict(BUDGETS.anim, p.page, sig(p.animation.script.p95)));
     if (p.load && p.demo) v.push(verdict(BUDGETS.load, p.page, sig(p.load.file.firstFrame.median)));
   }
@@ -62,7 +63,7 @@ export async function runBench(o: BenchOptions): Promise<Results> {
   const t0 = Date.now();
   const pkg = JSON.parse(readFileSync(join(o.root, 'package.json'), 'utf8')) as { version: string };
   const pages = pagesOf(o.dist, o.pages);
-  const browserNeeded = o.phases.some((p) => p === 'latency' || p === 'animation' || p === 'load');
+  const browserNeeded = o.phases.some((p) => p === 'latency' || p === 'drag' || p === 'animation' || p === 'load');
   const browser = browserNeeded ? await chromium.launch({ executablePath: o.chromiumPath, args: ARGS }) : null;
   const r: Results = {
     schema: 1, date: new Date().toISOString(), seconds: 0,

@@ -2,6 +2,7 @@
 import { BUDGETS, mark, type BudgetDef, type Verdict } from './budgets.ts';
 import type { Results } from './results.ts';
 import type { Summary } from './stats.ts';
+import { dragMarkdown, dragText } from './drag-report.ts';
 
 function f(x: number | null | undefined, d = 2): string {
   if (x === null || x === undefined || !Number.isFinite(x)) return '–';
@@ -68,6 +69,7 @@ export function textReport(r: Results): string {
       out.push(`  ${p.page}: ${Object.entries(p.latency!.normal.phases!).map(([k, s]) => `${k} ${f(s.median)} / ${f(s.p95)}`).join(', ')}`);
     }
   }
+  out.push(...dragText(r));
   const anim = r.pages.filter((p) => p.animation);
   if (anim.length) {
     out.push('', `Animation: playing ${r.settings.animSeconds} s; script = rAF callbacks per frame; per-frame means from DevTools Performance metrics`);
@@ -161,7 +163,7 @@ export function markdownSection(r: Results): string {
   };
   const lines: string[] = [];
   lines.push('## Benchmark', '');
-  lines.push('`npm run bench` (about 5–8 minutes) builds the site if it is out of date (into `VL_DIST`, default `dist/`), runs every built page in headless Chromium and every demo of the registry in Node, prints the tables below in more detail and writes every figure to `bench/results.json`. It never fails on a slow machine: budgets are printed as within / over. Options: `--only=size,latency,animation,load,wp,heavy`, `--pages=free,beam`, `--build=auto|always|never`, `--profile` (profiles what dominates where a budget is over, on an unminified build), `--readme` (rewrites this section).', '');
+  lines.push('`npm run bench` (about 5–8 minutes) builds the site if it is out of date (into `VL_DIST`, default `dist/`), runs every built page in headless Chromium and every demo of the registry in Node, prints the tables below in more detail and writes every figure to `bench/results.json`. It never fails on a slow machine: budgets are printed as within / over. Options: `--only=size,latency,drag,animation,load,wp,heavy`, `--pages=free,beam`, `--build=auto|always|never`, `--profile` (profiles what dominates where a budget is over, on an unminified build), `--readme` (rewrites this section).', '');
   lines.push(`Latest run: ${machineLine(r)}.`, '');
   lines.push(`| page | slider → update p95 (≤ ${BUDGETS.sync.limit} ms) | at ${r.settings.throttle}× CPU (≤ ${BUDGETS.sync4x.limit} ms) | → next frame p95 | animation script p95 (≤ ${BUDGETS.anim.limit} ms) | dropped frames / ${r.settings.animSeconds} s | JS gzip (≤ ${BUDGETS.js.limit} KB) | first frame file:// (≤ ${BUDGETS.load.limit} ms) | http |`);
   lines.push('|---|---|---|---|---|---|---|---|---|');
@@ -183,6 +185,7 @@ export function markdownSection(r: Results): string {
       lines.push(`| ${p.page} | ${names.map((k) => (ph[k] ? `${f(ph[k].median)} / ${f(ph[k].p95)}` : '–')).join(' | ')} |`);
     }
   }
+  lines.push(...dragMarkdown(r));
   lines.push('', `Slider figures are p95 of ${r.settings.changes} keyboard steps per run unless n says fewer (a run stops at its share of the time limit on a busy machine). ` +
     'The calibration solve (a fixed Dormand–Prince run in Node, ms) at the start and the end shows how busy the machine was.');
   if (r.size) {

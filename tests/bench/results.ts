@@ -1,6 +1,7 @@
 /** The shape of bench/results.json and of the bench's options (see main.ts). */
 import type { Params } from '../../src/core/param.ts';
 import type { LatencyRun } from './browser-latency.ts';
+import type { DragRun } from './browser-drag.ts';
 import type { AnimationRun } from './browser-animation.ts';
 import type { LoadRun } from './browser-load.ts';
 import type { ProfileSummary } from './browser-profile.ts';
@@ -11,8 +12,8 @@ import type { BuildSize } from './sizes.ts';
 import type { Machine } from './machine.ts';
 import type { Verdict } from './budgets.ts';
 
-export type Phase = 'latency' | 'animation' | 'load' | 'size' | 'wp' | 'heavy';
-export const ALL_PHASES: readonly Phase[] = ['size', 'latency', 'animation', 'load', 'wp', 'heavy'];
+export type Phase = 'latency' | 'drag' | 'animation' | 'load' | 'size' | 'wp' | 'heavy';
+export const ALL_PHASES: readonly Phase[] = ['size', 'latency', 'drag', 'animation', 'load', 'wp', 'heavy'];
 
 export interface BenchOptions {
   root: string;
@@ -40,6 +41,8 @@ export interface PageResult {
   demo: boolean;
   notes: string[];
   latency?: { normal: LatencyRun; throttled: LatencyRun };
+  /** Dragging the scene's first body and the first plot marker (null: the page has none). */
+  drag?: { object: DragRun | null; marker: DragRun | null };
   /** The pure part (derive + solve + sampling) of the same changes in Node. */
   model?: ModelTiming;
   animation?: AnimationRun;
