@@ -223,9 +223,36 @@ test('from disk: dragging the block sets x0', async ({ page, log }) => {
   await mouseDrag(page, h, block('x0', 'x'), 0.001);
 });
 
-test('free: a horizontal drag along the x(t) plot scrubs t, and the cursor follows the pointer', async ({ page, log }) => {
+test('free: the phase dot drags along its path and steps with the keys; a horizontal drag along the x(t) plot scrubs t, and the cursor follows the pointer', async ({ page, log }) => {
   void log;
   await openDemo(page, 'free');
+  // The dot, dragged to a point of the drawn path (the SVG's own geometry), goes there: t is that point's time.
+  const dot = page.locator('[data-plot="phase"] .cursor-dot');
+  await dot.scrollIntoViewIfNeeded();
+  const target = await page.locator('[data-plot="phase"] path.series').evaluate((el) => {
+    const path = el as SVGPathElement, m = path.getScreenCTM()!;
+    const p = path.getPointAtLength(0.3 * path.getTotalLength());
+    return { x: m.a * p.x + m.c * p.y + m.e, y: m.b * p.x + m.d * p.y + m.f };
+  });
+  expect(await dot.evaluate((el) => getComputedStyle(el).cursor)).toBe('grab');
+  const d0 = await centre(dot);
+  await page.mouse.move(d0.x, d0.y);
+  await page.mouse.down();
+  await page.mouse.move(target.x, target.y, { steps: 4 });
+  await page.mouse.up();
+  const sd = await state(page);
+  expect(sd.playing).toBe(false);
+  expect(sd.t).toBeGreaterThan(0);
+  const d1 = await centre(dot);
+  expect(Math.hypot(d1.x - target.x, d1.y - target.y), 'the dot is where the pointer let go, on its path').toBeLessThan(3);
+  expect(Number((await settledQuery(page)).get('t'))).toBeCloseTo(sd.t, 2);
+  await expect(dot).toHaveAttribute('aria-valuenow', String(sd.t));
+  // Its keyboard twin: one step of the time slider (tEnd/2000), Shift ten.
+  await dot.focus();
+  await page.keyboard.press('ArrowRight');
+  expect((await state(page)).t).toBeCloseTo(sd.t + 5 / 2000, 9);
+  await page.keyboard.press('Shift+ArrowLeft');
+  expect((await state(page)).t).toBeCloseTo(sd.t + 5 / 2000 - 50 / 2000, 9);
   const box = (await page.locator('[data-plot="x"] svg').first().boundingBox())!;
   const y = box.y + box.height / 2, x1 = box.x + box.width * 0.7;
   await page.mouse.move(box.x + box.width * 0.3, y);
@@ -286,3 +313,117 @@ for (const m of MARKERS) {
     expect((await state(page)).params[m.key]).toBeLessThan(s.params[m.key] as number);
   });
 }
+
+/**
+ * The value under a screen x on a plot's x axis, read off two of its labelled ticks (linear, or log when the
+ * axis is), and its change per px there: independent of the plot's code, as a student reads the axis.
+ */
+async function xAxis(page: Page, plot: string, log: boolean): Promise<{ at(sx: number): number; perPx(sx: number): number }> {
+  const ticks = await page.locator(`[data-plot="${plot}"] .axis-x .tick`).evaluateAll((gs) => gs.map((g) => {
+    const r = g.querySelector('line')!.getBoundingClientRect();
+    return { sx: r.x + r.width / 2, v: Number((g.textContent ?? '').replace('−', '-')) };
+  }));
+  const ok = ticks.filter((t) => t.v !== 0 && Number.isFinite(t.v) && (!log || t.v > 0)).concat(log ? [] : ticks.filter((t) => t.v === 0));
+  ok.sort((a, b) => a.sx - b.sx);
+  const [a, b] = [ok[0], ok[ok.length - 1]];
+  const g = log ? Math.log : (v: number): number => v;
+  const gi = log ? Math.exp : (v: number): number => v;
+  const at = (sx: number): number => gi(g(a.v) + ((sx - a.sx) * (g(b.v) - g(a.v))) / (b.sx - a.sx));
+  return { at, perPx: (sx) => Math.abs(at(sx + 0.5) - at(sx - 0.5)) };
+}
+
+type St = Awaited<ReturnType<typeof state>> & { derived: { values: Record<string, number | number[] | null> } };
+/** The markers added last: the key each sets and the key's value for an x on the plot's axis (the spec's relation). */
+const NEW_MARKERS: readonly { id: string; plot: string; key: string; log?: boolean; query?: string; also?: Record<string, string>; value(x: number, s: St): number }[] = [
+  // td = (td/Tn)·Tn, Tn from the page's derived values (m = 20 kg: Tn ≈ 2 s, so td/Tn is not td).
+  { id: 'pulse', plot: 'spectrum', key: 'td', log: true, query: 'm=20', value: (x, s) => x * (s.derived.values.Tn as number) },
+  // Ω = (Ω/ωp)·ωp with ωp = √(k1/m1).
+  { id: 'absorber', plot: 'frf1', key: 'Omega', value: (x, s) => x * Math.sqrt((s.params.k1 as number) / (s.params.m1 as number)) },
+  { id: 'quarter-car', plot: 'frf', key: 'Omega', log: true, query: 'road=sine', value: (x) => x },
+  { id: 'duffing', plot: 'amplitude', key: 'Omega', value: (x) => x },
+];
+
+/** Press the marker's knob at its centre, move `dx` px along the axis, release; returns where it let go. */
+async function dragKnob(page: Page, knob: Locator, dx: number): Promise<Pt> {
+  const from = await centre(knob);
+  await page.mouse.move(from.x, from.y);
+  await page.mouse.down();
+  await page.mouse.move(from.x + dx, from.y, { steps: 4 });
+  await page.mouse.up();
+  return { x: from.x + dx, y: from.y };
+}
+
+/** The key is what the axis says is under the release point (within half a step and a px), in state, URL and ARIA. */
+async function expectUnder(page: Page, knob: Locator, m: { plot: string; key: string; log?: boolean; value(x: number, s: St): number }, to: Pt, step: number): Promise<number> {
+  const s = (await page.evaluate(() => window.vibrationLab!.state())) as unknown as St;
+  const ax = await xAxis(page, m.plot, !!m.log);
+  const expected = m.value(ax.at(to.x), s);
+  const tol = step / 2 + Math.abs(m.value(ax.at(to.x) + ax.perPx(to.x), s) - expected) * 1.5 + 1e-9;
+  const v = s.params[m.key] as number;
+  expect(Math.abs(v - expected), `${m.key} = ${v}, the axis says ${expected} under the pointer`).toBeLessThanOrEqual(tol);
+  expect(Number((await settledQuery(page)).get(m.key)), 'URL').toBe(v);
+  await expect(knob).toHaveAttribute('aria-valuenow', String(v));
+  return v;
+}
+
+for (const m of NEW_MARKERS) {
+  test(`${m.id}: the ${m.plot} marker sets ${m.key} to the value under the pointer; its keyboard twin steps it`, async ({ page, log }) => {
+    void log;
+    await openDemo(page, m.id, `t=0${m.query ? `&${m.query}` : ''}`);
+    await page.emulateMedia({ reducedMotion: 'reduce' });
+    const model = demos.find((d) => d.id === m.id)!;
+    const step = (model.params.find((p) => p.key === m.key) as NumberParam).step ?? 1;
+    const knob = page.locator(`[data-plot="${m.plot}"] .marker-knob`);
+    await knob.scrollIntoViewIfNeeded();
+    await expect(knob).toHaveAttribute('data-key', m.key);
+    expect(await knob.evaluate((el) => el.querySelector('title')?.textContent ?? '')).toContain(`Drag to set`);
+    expect(await knob.evaluate((el) => getComputedStyle(el).cursor)).toBe('grab');
+    const before = (await state(page)).params[m.key] as number;
+    const v = await expectUnder(page, knob, m, await dragKnob(page, knob, 50), step);
+    expect(v).toBeGreaterThan(before);
+    await knob.focus();
+    await page.keyboard.press('ArrowLeft');
+    expect(Math.abs(((await state(page)).params[m.key] as number) - (v - step))).toBeLessThan(step * 1e-6);
+  });
+}
+
+test('chain (transverse, N = 40): a bead drag sets the mass-alone start, and the dispersion marker starts the mode under the pointer', async ({ page, log }) => {
+  void log;
+  await openDemo(page, 'chain', 't=0&view=transverse&N=40');
+  await page.emulateMedia({ reducedMotion: 'reduce' });
+  const beads = page.locator('#scene .chain-bead[role="slider"]').filter({ visible: true });
+  await expect(beads).toHaveCount(40);
+  // Bead 10 pulled up 20 px: x₁₀(0) = its start + 20 px at the scale bar's m/px (up is +x in this view).
+  const bead = beads.nth(9);
+  await atStart(page);
+  const from = await centre(bead);
+  const start = (await state(page)).frame.x10;
+  const mpp = await metresPerPx(page);
+  await page.mouse.move(from.x, from.y);
+  await page.mouse.down();
+  await page.mouse.move(from.x, from.y - 20, { steps: 3 });
+  await page.mouse.up();
+  await expectSet(page, bead, { key: 'amp', channel: 'x10', also: { init: 'mass', j: 10 } }, start + 20 * mpp, 0.001, 'bead drag');
+  // The mode marker: r is the mode whose q_r is nearest the q under the pointer (q_r from the page's derived values).
+  const knob = page.locator('[data-plot="dispersion"] .marker-knob');
+  await knob.scrollIntoViewIfNeeded();
+  const near = (q: number, s: St): number => {
+    const qs = s.derived.values.q as number[];
+    return qs.reduce((best, v, i) => (Math.abs(v - q) < Math.abs(qs[best] - q) ? i : best), 0) + 1;
+  };
+  const before = Number(await knob.getAttribute('aria-valuenow'));
+  const r = await expectUnder(page, knob, { plot: 'dispersion', key: 'r', value: near }, await dragKnob(page, knob, -70), 1);
+  expect((await state(page)).params.init).toBe('mode');
+  expect(r).toBeLessThan(before);
+  await knob.focus();
+  await page.keyboard.press('ArrowLeft');
+  expect((await state(page)).params.r).toBe(r - 1);
+});
+
+test('from disk: dragging the shock spectrum marker sets td', async ({ page, log }) => {
+  void log;
+  await openDemo(page, 'pulse');
+  const knob = page.locator('[data-plot="spectrum"] .marker-knob');
+  await knob.scrollIntoViewIfNeeded();
+  await expectUnder(page, knob, NEW_MARKERS[0], await dragKnob(page, knob, 40), 0.01);
+});
