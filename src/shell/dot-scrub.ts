@@ -26,6 +26,8 @@ export function installDotScrub(plots: readonly PlotView[], host: DotHost): () =
     const el = p.dot?.el;
     if (!el) continue;
     dots.push(el);
+    // A focusable dot inside: the plot is a group, not an image (as with draggable markers, drag-handles.ts).
+    el.ownerSVGElement?.setAttribute('role', 'group');
     const name = `${p.root.querySelector('.plot-title')?.textContent ?? ''}: ${msg.time}`;
     for (const [k, v] of Object.entries({ tabindex: '0', role: 'slider', 'aria-label': name, 'aria-valuemin': '0' })) el.setAttribute(k, v);
     el.appendChild(document.createElementNS('http://www.w3.org/2000/svg', 'title')).textContent = msg.dotHint;
