@@ -15,6 +15,7 @@ import { startContent } from './start-content.ts';
 import { snapshotPanel } from './snapshot-panel.ts';
 import { watchPanel } from './watch-panel.ts';
 import { modesPanel } from './modes-panel.ts';
+import { nearestMode } from './nearest-mode.ts';
 
 type P = ChainParams;
 type D = Derived<ChainDerivedValues>;
@@ -31,13 +32,6 @@ export function markedMode(p: P, d: D): { r: number; why: string } {
   let best = 0;
   e.forEach((v, i) => { if (v > e[best]) best = i; });
   return { r: best + 1, why: 'most energy' };
-}
-
-/** The mode r (1-based) whose wavenumber is nearest q; NaN without modes or a finite q. */
-export function nearestMode(qs: readonly number[], q: number): number {
-  let best = -1;
-  qs.forEach((v, i) => { if (best < 0 || Math.abs(v - q) < Math.abs(qs[best] - q)) best = i; });
-  return best < 0 || !Number.isFinite(q) ? Number.NaN : best + 1;
 }
 
 export const chainView = defineView({
