@@ -25,7 +25,7 @@ export interface DragHost {
   end(changed: boolean, wasPlaying: boolean): void;
 }
 
-const KEY_STEPS: Readonly<Record<string, number>> = { ArrowRight: 1, ArrowUp: 1, ArrowLeft: -1, ArrowDown: -1, PageUp: 10, PageDown: -10 };
+export const KEY_STEPS: Readonly<Record<string, number>> = { ArrowRight: 1, ArrowUp: 1, ArrowLeft: -1, ArrowDown: -1, PageUp: 10, PageDown: -10 };
 
 const SUBSCRIPT = '₀₁₂₃₄₅₆₇₈₉';
 
@@ -127,7 +127,7 @@ function wire(svg: SVGSVGElement, h: DragHandle, d: NumberParam | undefined, hos
     el.classList.toggle('locked', lock);
     if (lock) el.setAttribute('aria-disabled', 'true');
     else el.removeAttribute('aria-disabled');
-    title.textContent = lock ? msg.dragLocked(sym) : msg.dragHint(sym);
+    title.textContent = lock ? msg.dragLocked(sym) : `${msg.dragHint(sym)}${h.note ? ` ${h.note}` : ''}`;
   };
 }
 

@@ -15,6 +15,7 @@ import { startContent } from './start-content.ts';
 import { snapshotPanel } from './snapshot-panel.ts';
 import { watchPanel } from './watch-panel.ts';
 import { modesPanel } from './modes-panel.ts';
+import { nearestMode } from './nearest-mode.ts';
 
 type P = ChainParams;
 type D = Derived<ChainDerivedValues>;
@@ -58,6 +59,11 @@ export const chainView = defineView({
           { x: [0, Math.PI], y: [2 * w0, 2 * w0], style: 'faint' },
           { x: tx, y: ty, style: { color: 'var(--series-3)', dash: '', width: 3 } },
         ];
+      },
+      // Dragging the marker along the curve starts the chain in the mode nearest the pointer's q.
+      markerDrag: {
+        key: 'r', name: 'Mode marker', also: { init: 'mode' }, note: 'It starts the chain in that mode.',
+        fromX: (x, _p, d) => nearestMode(d.values.q, x), value: (p, d) => markedMode(p, d).r,
       },
       markers: (p, d): Marker[] => {
         const { r, why } = markedMode(p, d);
