@@ -44,34 +44,10 @@ test('the checks as run here find violations: a nameless button, faint text, fai
 });
 
 for (const id of demoPages) {
-  test(`${id}: axe in every theme, paused and playing, with each dialog open`, async ({ page, log }) => {
+  // One page load per demo: the keyboard-only tasks first (from a fresh page, Tab reaches the first slider), then axe.
+  test(`${id}: keyboard only — set a value, play, pause, reset, export; axe in every theme, paused and playing, with each dialog open`, async ({ page, log }) => {
     void log;
     test.setTimeout(120_000); // three axe runs over the page, four over parts of it
-    await openDemo(page, id, 't=0.4');
-    // The About panel and the data table are part of the page: open, they are in every whole-page run.
-    await page.locator('#about summary').click();
-    await page.locator('.data-table summary').first().click();
-    const v = [...(await axeViolations(page, `${id} light paused`)), ...(await faintGlyphs(page, `${id} light`))];
-    // A theme changes colours only: the contrast rules over the whole page in the other themes.
-    for (const theme of ['dark', 'projector']) {
-      await setTheme(page, theme);
-      v.push(...(await axeViolations(page, `${id} ${theme} paused`, { rules: CONTRAST })), ...(await faintGlyphs(page, `${id} ${theme}`)));
-    }
-    await setTheme(page, 'light');
-    // Playing changes the transport (the play button's name and state) and the numbers: axe on the transport.
-    await page.locator('[data-action="play"]').click();
-    v.push(...(await axeViolations(page, `${id} playing`, { include: ['.transport'] })));
-    await page.locator('[data-action="play"]').click();
-    for (const dlg of ['embed', 'export', 'display']) {
-      await page.locator(`[data-action="${dlg}"]`).click();
-      v.push(...(await axeViolations(page, `${id} ${dlg} dialog`, { include: ['dialog[open]'] })));
-      await page.keyboard.press('Escape');
-    }
-    expect(v).toEqual([]);
-  });
-
-  test(`${id}: keyboard only — set a value, play, pause, reset, export`, async ({ page, log }) => {
-    void log;
     await openDemo(page, id, 't=0');
     const before = await page.evaluate(() => JSON.stringify(window.vibrationLab!.state().params));
     // Tab to the first slider and move it.
@@ -106,7 +82,30 @@ for (const id of demoPages) {
     await page.keyboard.press('Tab');
     const outline = await page.evaluate(() => getComputedStyle(document.activeElement!).outlineStyle);
     expect(outline).not.toBe('none');
+
+    // axe, at the defaults again (Reset above).
+    // The About panel and the data table are part of the page: open, they are in every whole-page run.
+    await page.locator('#about summary').click();
+    await page.locator('.data-table summary').first().click();
+    const v = [...(await axeViolations(page, `${id} light paused`)), ...(await faintGlyphs(page, `${id} light`))];
+    // A theme changes colours only: the contrast rules over the whole page in the other themes.
+    for (const theme of ['dark', 'projector']) {
+      await setTheme(page, theme);
+      v.push(...(await axeViolations(page, `${id} ${theme} paused`, { rules: CONTRAST })), ...(await faintGlyphs(page, `${id} ${theme}`)));
+    }
+    await setTheme(page, 'light');
+    // Playing changes the transport (the play button's name and state) and the numbers: axe on the transport.
+    await page.locator('[data-action="play"]').click();
+    v.push(...(await axeViolations(page, `${id} playing`, { include: ['.transport'] })));
+    await page.locator('[data-action="play"]').click();
+    for (const dlg of ['embed', 'export', 'display']) {
+      await page.locator(`[data-action="${dlg}"]`).click();
+      v.push(...(await axeViolations(page, `${id} ${dlg} dialog`, { include: ['dialog[open]'] })));
+      await page.keyboard.press('Escape');
+    }
+    expect(v).toEqual([]);
   });
+
 }
 
 test('sliders follow the ARIA slider pattern with units in aria-valuetext; targets are at least 24 px', async ({ page, log }) => {

@@ -223,7 +223,7 @@ test('peaks read off the plot: the log decrement between two chosen peaks gives 
   const plot = page.locator('[data-plot="x"]');
   await expect(plot.locator('.peak-dot')).toHaveCount(0);
   await plot.locator('button.plot-tool', { hasText: 'Peaks' }).click();
-  await expect(plot.locator('button.plot-tool')).toHaveAttribute('aria-pressed', 'true');
+  await expect(plot.locator('button.plot-tool', { hasText: 'Peaks' })).toHaveAttribute('aria-pressed', 'true');
   await expect(plot.locator('.peak-dot')).toHaveCount(5);
   const implied = async (): Promise<number> => Number(/ζ ≈ ([0-9.]+)/.exec(await plot.locator('.peak-readout').innerText())?.[1]);
   expect(Math.abs((await implied()) / 0.05 - 1)).toBeLessThan(1e-3);
