@@ -36,6 +36,12 @@ export interface TimeSystem {
    */
   timeScale?: number;
   maxSteps?: number;
+  /**
+   * The leading components that choose the steps (dopri5's `errorDimension`): states appended after them —
+   * the work a force has done, the energy the dashpots have dissipated — are integrated on the same steps, so the
+   * leading components' numbers stay exactly those of the solve without them.
+   */
+  errorDimension?: number;
 }
 
 /**
@@ -87,10 +93,11 @@ export function integrate(sys: TimeSystem, channels: readonly string[], map: Cha
   }
   const bps = sys.breakpoints ?? [];
   const start = Math.max(0, sys.startsAt ?? 0);
-  const cap = sys.maxSteps ?? stepCap(n);
+  // The cap follows the leading components, so appended quadratures cut no solve shorter than it was without them.
+  const cap = sys.maxSteps ?? stepCap(sys.errorDimension ?? n);
   const sol = start >= sys.tEnd
     ? atRest(sys.y0, sys.tEnd)
-    : restingUntil(start, sys.y0, sys.tEnd, scaledSolve(sys, sys.tEnd - start, { rtol: DEFAULT_RTOL, atol, breakpoints: bps }, cap));
+    : restingUntil(start, sys.y0, sys.tEnd, scaledSolve(sys, sys.tEnd - start, { rtol: DEFAULT_RTOL, atol, breakpoints: bps, errorDimension: sys.errorDimension }, cap));
   const used = sol.stats.steps + sol.stats.rejected;
   const notice = sol.truncated ? truncationNotice(sol.truncated, sol.tReached, sys, cap, used) : false;
   return fromOde(sol, channels, map, (t) => segmentOf(bps, t - start), notice);

@@ -33,3 +33,12 @@ export function checkedAtol(atol: number | ArrayLike<number>, n: number): Float6
   }
   return out;
 }
+
+/** errorDimension (the leading components the error norm sees) as an integer in [1, n]; all n when absent. */
+export function checkedErrorDimension(ne: number | undefined, n: number): number {
+  if (ne === undefined) return n;
+  if (!Number.isInteger(ne) || ne < 1 || ne > Math.max(1, n)) {
+    throw new RangeError(`dopri5: errorDimension must be an integer from 1 to ${n}, got ${String(ne)}`);
+  }
+  return ne;
+}

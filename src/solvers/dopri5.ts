@@ -20,13 +20,15 @@
  *   accepted step; its NSTEP counts them), so that steps + rejected = attempts and evaluations =
  *   6·attempts + 1 per segment start (+ 1 for HINIT): the number of calls of f. dopri5.f's NFCN adds 2 at the
  *   start even when a given h0 skips HINIT, so it counts one call more than were made;
+ * - `errorDimension` keeps appended quadrature components out of the error norm and HINIT (dopri5.f has no
+ *   such option; its ITOL only weights them);
  * - a non-finite stage is a rejection with h ← h/10; if h falls to 1e-13 of the interval the solve ends with
  *   'non-finite state'. The step-underflow test has a 10× margin
  *   over dopri5.f's (h ≥ 100 ulp of t, so the stage times t + c_i·h stay well apart).
  */
 import type { OdeEventHit, OdeOptions, OdeSolution, Rhs, SolveStats } from './ode-types.ts';
 import { DenseStore } from './dense-store.ts';
-import { checkedAtol, checkedRtol } from './dopri5-options.ts';
+import { checkedAtol, checkedErrorDimension, checkedRtol } from './dopri5-options.ts';
 import { EventLocator } from './event-locator.ts';
 
 // Butcher tableau (Dormand & Prince 1980).
@@ -78,7 +80,7 @@ export interface Dopri5Stepper {
 
 /** What a solve holds fixed: the problem, the options and the work arrays. */
 interface Setup {
-  f: Rhs; n: number; t0: number; tEnd: number; span: number;
+  f: Rhs; n: number; ne: number; t0: number; tEnd: number; span: number;
   rtol: number; atol: Float64Array; maxSteps: number; hMax: number; fixed: number | undefined;
   segBase: number; segEnds: number[];
   store: DenseStore; stats: SolveStats; locator: EventLocator | undefined;
@@ -101,6 +103,7 @@ export function dopri5Stepper(f: Rhs, t0: number, y0: ArrayLike<number>, tEnd: n
   const span = tEnd - t0;
   const rtol = checkedRtol(opts.rtol ?? DEFAULT_RTOL);
   const atol = checkedAtol(opts.atol ?? DEFAULT_ATOL, n);
+  const ne = checkedErrorDimension(opts.errorDimension, n);
   const hMax = opts.hMax !== undefined && opts.hMax > 0 ? Math.min(opts.hMax, span) : span;
   const fixed = opts.fixedStep;
   if (fixed !== undefined && !(fixed > 0)) throw new RangeError(`fixedStep must be > 0, got ${fixed}`);
@@ -110,7 +113,7 @@ export function dopri5Stepper(f: Rhs, t0: number, y0: ArrayLike<number>, tEnd: n
   const y = Float64Array.from(y0);
   const arr = (): Float64Array => new Float64Array(n);
   const c: Setup = {
-    f, n, t0, tEnd, span, rtol, atol, maxSteps: opts.maxSteps ?? DEFAULT_MAX_STEPS, hMax, fixed,
+    f, n, ne, t0, tEnd, span, rtol, atol, maxSteps: opts.maxSteps ?? DEFAULT_MAX_STEPS, hMax, fixed,
     segBase: sorted.filter((b) => b <= t0).length, segEnds: [...sorted.filter((b) => b > t0 && b < tEnd), tEnd],
     store: new DenseStore(n), stats: { steps: 0, rejected: 0, evaluations: 0 }, locator: undefined,
     y, y1: arr(), ys: arr(), sk: arr(), err: arr(), k1: arr(), k2: arr(), k3: arr(), k4: arr(), k5: arr(), k6: arr(), k7: arr(),
@@ -162,7 +165,7 @@ function allFinite(v: Float64Array, n: number): boolean {
  * from and stored back to `st` once per slice): a loop over closure-captured variables ran at half the speed.
  */
 function run(c: Setup, st: Loop, budget: number): void {
-  const { f, n, span, rtol, atol, maxSteps, hMax, fixed, segBase, segEnds, store, stats, locator } = c;
+  const { f, n, ne, span, rtol, atol, maxSteps, hMax, fixed, segBase, segEnds, store, stats, locator } = c;
   const { y, y1, ys, sk, err, k1, k2, k3, k4, k5, k6, k7 } = c;
   let { t, h, attempts, truncated, event, s, inSegment, seg, tSegEnd, facold, reject, nonFinite, last } = st;
   let done = false;
@@ -183,7 +186,7 @@ function run(c: Setup, st: Loop, budget: number): void {
       tSegEnd = segEnds[s];
       rhs(t, y, k1, seg);
       if (!allFinite(k1, n)) { truncated = `non-finite derivative at t = ${fmt(t)}`; done = true; break; }
-      if (!(h > 0)) h = initialStep(rhs, t, y, k1, tSegEnd - t, hMax, rtol, atol, seg, n);
+      if (!(h > 0)) h = initialStep(rhs, t, y, k1, tSegEnd - t, hMax, rtol, atol, seg, n, ne);
       facold = 1e-4;
       reject = false;
       nonFinite = false;
@@ -226,7 +229,7 @@ function run(c: Setup, st: Loop, budget: number): void {
         err[i] = h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
         sk[i] = atol[i] + rtol * Math.max(Math.abs(y[i]), Math.abs(y1[i]));
       }
-      const e = weightedRms(n, err, sk);
+      const e = weightedRms(ne, err, sk);
       if (!Number.isFinite(e) || !allFinite(y1, n) || !allFinite(k7, n)) {
         stats.rejected++;
         nonFinite = true;
@@ -296,18 +299,18 @@ function run(c: Setup, st: Loop, budget: number): void {
  */
 function initialStep(
   f: Rhs, t: number, y: Float64Array, f0: Float64Array, span: number, hMax: number,
-  rtol: number, atol: Float64Array, seg: number, n: number,
+  rtol: number, atol: Float64Array, seg: number, n: number, ne: number,
 ): number {
   const sk = new Float64Array(n), tmp = new Float64Array(n), f1 = new Float64Array(n);
   for (let i = 0; i < n; i++) sk[i] = atol[i] + rtol * Math.abs(y[i]);
-  const d0 = weightedRms(n, y, sk);
-  const d1 = weightedRms(n, f0, sk);
+  const d0 = weightedRms(ne, y, sk);
+  const d1 = weightedRms(ne, f0, sk);
   let h = d0 < 1e-5 || d1 < 1e-5 ? 1e-6 : 0.01 * (d0 / d1);
   h = Math.min(h, hMax, span);
   for (let i = 0; i < n; i++) tmp[i] = y[i] + h * f0[i];
   f(t + h, tmp, f1, seg);
   for (let i = 0; i < n; i++) tmp[i] = (f1[i] - f0[i]) / h;
-  const d2 = weightedRms(n, tmp, sk);
+  const d2 = weightedRms(ne, tmp, sk);
   const der = Math.max(Math.abs(d2), d1);
   const h1 = der <= 1e-15 ? Math.max(1e-6, h * 1e-3) : Math.pow(0.01 / der, 1 / 5);
   const h0 = Math.min(100 * h, h1, hMax, span);

@@ -29,6 +29,13 @@ export interface OdeOptions {
   fixedStep?: number;
   /** Stop at the first zero crossing of a function of the state (see OdeEvent). */
   event?: OdeEvent;
+  /**
+   * Only the first `errorDimension` components (default: all) enter the error norm and the initial step, so
+   * components appended after them — quadratures such as the energy a dashpot has dissipated, whose rates
+   * depend on the state but feed nothing back — ride along on the steps the first components choose. The first
+   * components' numbers are then exactly those of a solve without the appended ones. An integer in [1, n].
+   */
+  errorDimension?: number;
 }
 
 /**
