@@ -5,6 +5,7 @@
  * Steady state x_ss = Re(X e^{iΩt}) with X/Z = (1 + 2iζr) / (1 − r² + 2iζr), so
  *   TR = |X/Z| = √((1 + (2ζr)²) / ((1 − r²)² + (2ζr)²))          (transmissibility)
  *   φ = atan2(2ζr³, 1 − r² + (2ζr)²) ∈ [0, π)                     (lag of x behind z)
+ *   |W/Z| = r² / √((1 − r²)² + (2ζr)²)                             (relative motion w = x − z: W/Z = r²/(1 − r² + 2iζr))
  * The closed form (transient + steady) is here for tests; the page plots the integrator.
  */
 import type { Rhs } from '../solvers/ode-types.ts';
@@ -39,6 +40,33 @@ export function phase(r: number, zeta: number): number {
   const re = 1 - r * r + b * b, im = b * r * r;
   if (re === 0 && im === 0) return Math.PI / 2;
   return Math.atan2(im, re);
+}
+
+/**
+ * Steady |W/Z| of the relative motion w = x − z: r²/√(a² + b²) (a hypot, as for TR). For r ≫ 1 it tends to 1 (the
+ * mass stands still, w ≈ −z: a seismometer reads the base's displacement); for r ≪ 1 it is ≈ r², so w ≈ −z̈/ωn²
+ * (an accelerometer reads the base's acceleration). Infinity at undamped resonance.
+ */
+export function relativeTransmissibility(r: number, zeta: number): number {
+  const a = (1 - r) * (1 + r), b = 2 * zeta * r;
+  return (r * r) / Math.hypot(a, b);
+}
+
+/** The spec's FRF grid r = 0, 0.01, …, 4 (r_i = i/100). */
+export function baseRGrid(): number[] {
+  return Array.from({ length: 401 }, (_, i) => i / 100);
+}
+
+/** The spec's `frf`: TR, phase and |W/Z| on the grid; TR, Wrel and the phase null where no steady state exists. */
+export function baseFrf(zeta: number, r: readonly number[] = baseRGrid()): { r: number[]; TR: (number | null)[]; phase: (number | null)[]; Wrel: (number | null)[] } {
+  const fin = (v: number): number | null => (Number.isFinite(v) ? v : null);
+  const none = (ri: number): boolean => isUndampedResonance(ri, zeta);
+  return {
+    r: [...r],
+    TR: r.map((ri) => (none(ri) ? null : fin(transmissibility(ri, zeta)))),
+    phase: r.map((ri) => (none(ri) ? null : phase(ri, zeta))),
+    Wrel: r.map((ri) => (none(ri) ? null : fin(relativeTransmissibility(ri, zeta)))),
+  };
 }
 
 /** True when no steady state exists (undamped forcing exactly at ωn). */

@@ -48,7 +48,7 @@ describe('friction against L_friction.json', () => {
     const exact = frictionClosedForm(p);
     const scale = Math.max(...c.values.x.map(Math.abs));
     expect(ours.traj.truncated).toBe(false);
-    expect(ours.traj.channels).toEqual(['x', 'v', 'Ff']);
+    expect(ours.traj.channels).toEqual(['x', 'v', 'Ff', 'KE', 'PE', 'Ediss', 'Ein']);
     for (const ch of CHANNELS) {
       const e = seriesError(ours, c.t, c.values[ch], ch);
       expect(e, `${c.id} ${ch}`).toBeLessThanOrEqual(Math.min(LIMITS[c.id][ch], 1e-6));
@@ -99,7 +99,7 @@ describe('friction against L_friction.json', () => {
       expect(r.traj.at(s.t - 1e-6).Ff).toBe(i % 2 === 0 ? fs : -fs);
     });
     // After sticking the series go on at xStop to tEnd, not truncated.
-    expect(r.traj.at(p.tEnd)).toEqual({ t: p.tEnd, x: r.stop!.xStop, v: 0, Ff: p.k * r.stop!.xStop });
+    expect(r.traj.at(p.tEnd)).toMatchObject({ t: p.tEnd, x: r.stop!.xStop, v: 0, Ff: p.k * r.stop!.xStop });
   });
 });
 
@@ -131,7 +131,7 @@ describe('friction properties', () => {
       const r = solveFriction(p);
       expect(r.switches).toEqual([]);
       expect(r.stop).toEqual({ tStop: 0, xStop: p.x0, halfCycles: 0 });
-      for (const t of [0, 0.3, p.tEnd]) expect(r.traj.at(t)).toEqual({ t, x: p.x0, v: 0, Ff: p.k * p.x0 });
+      for (const t of [0, 0.3, p.tEnd]) expect(r.traj.at(t)).toMatchObject({ t, x: p.x0, v: 0, Ff: p.k * p.x0 });
       expect(frictionDerived(p, r).values).toMatchObject({ halfCycles: 0, tStop: 0, xStop: p.x0 });
       expect(frictionDerived(p, r).notes).toEqual([]);
     }

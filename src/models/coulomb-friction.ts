@@ -7,12 +7,15 @@
  * u = x − x_e with atol scaled to that phase's own amplitude (so a small late phase is as accurate, relative to
  * its size, as the first); the phase ends at the event ẋ = 0 (direction −s), located on the dense output.
  * Channels x, v, Ff are right-continuous: at t = 0 and at every switch they already belong to the next phase.
+ * Energies (J): KE = ½ m v², PE = ½ k x², Ediss = ∫ (c v² − Ff v) dt, integrated as a third state of each phase
+ * (kept out of the error norm, so x and v are those of the two-state solve), and Ein = 0.
  */
 import { dopri5, DEFAULT_RTOL } from '../solvers/dopri5.ts';
 import type { OdeSolution, Rhs } from '../solvers/ode-types.ts';
 import type { Frame, Trajectory } from '../core/trajectory.ts';
 import { stepCap, truncationNotice } from './integrate.ts';
 import { scaledProduct } from './scaled-product.ts';
+import { ENERGY_KEYS } from '../core/energy-channels.ts';
 
 export interface FrictionParams { m: number; k: number; mu: number; zeta: number; x0: number; v0: number; g: number; tEnd: number }
 
@@ -27,6 +30,8 @@ export interface FrictionResult {
 }
 
 export const FRICTION_CHANNELS = ['x', 'v', 'Ff'] as const;
+/** The trajectory's channels: the motion's, then the energies (J). Nothing forces the block, so Ein = 0. */
+export const FRICTION_ENERGY_CHANNELS = [...FRICTION_CHANNELS, ...ENERGY_KEYS] as const;
 /**
  * Most sliding phases one solve follows. Each restart allocates a dense store of its own, so this bounds memory
  * beside the step cap; a phase of ζ < 1 lasts half a damped period, so 5000 cover 2500 cycles (the sliders need
@@ -62,6 +67,7 @@ export function overdampedReturns(wn: number, zeta: number, u0: number, v0: numb
   return v0 * (v0 - r2 * u0) > 0;
 }
 
+/** A sliding phase; its solution's state is [u, v, Ediss] (Ediss carried over from the phases before). */
 interface Phase { t0: number; xe: number; Ff: number; sol: OdeSolution }
 
 export function solveFriction(p: FrictionParams): FrictionResult {
@@ -71,13 +77,13 @@ export function solveFriction(p: FrictionParams): FrictionResult {
   const phases: Phase[] = [];
   const switches: FrictionSwitch[] = [];
   const stats = { steps: 0, rejected: 0, evaluations: 0 };
-  let t = 0, x = p.x0, v = p.v0;
-  let stuck: FrictionSwitch | null = null;
+  let t = 0, x = p.x0, v = p.v0, diss = 0;
+  let stuck: Stuck | null = null;
   let cut: string | false = false;
   let tReached = p.tEnd;
   for (;;) {
     const s = slideDirection(p, x, v);
-    if (s === 0) { stuck = { t, x }; break; }
+    if (s === 0) { stuck = { t, x, diss }; break; }
     if (t >= p.tEnd) break;
     if (phases.length >= MAX_PHASES) { cut = 'step cap'; tReached = t; break; }
     // With μ = 0 nothing switches at ẋ = 0: one phase (no events) covers the window.
@@ -88,11 +94,13 @@ export function solveFriction(p: FrictionParams): FrictionResult {
     const u0 = x - xe;
     const load = shifted ? 0 : -s * p.mu * p.g;
     const atol = phaseTolerance(u0, v, wn, p.tEnd - t);
-    const rhs: Rhs = (_t, y, d) => { d[0] = y[1]; d[1] = load - (c * y[1] + k * y[0]) / m; };
+    // The third state is the energy dissipated: c v² by the dashpot and s·fs·v by the friction force −s·fs.
+    const rhs: Rhs = (_t, y, d) => { d[0] = y[1]; d[1] = load - (c * y[1] + k * y[0]) / m; d[2] = (c * y[1] + s * fs) * y[1]; };
     const stops = p.mu > 0 && (p.zeta < 1 || overdampedReturns(wn, p.zeta, u0, v));
-    const sol = dopri5(rhs, t, [u0, v], p.tEnd, {
+    const sol = dopri5(rhs, t, [u0, v, diss], p.tEnd, {
       rtol: DEFAULT_RTOL,
-      atol,
+      atol: [...atol, 1e-12],
+      errorDimension: 2,
       maxSteps: Math.max(0, cap - stats.steps - stats.rejected),
       event: stops ? { g: (_t, y) => y[1], direction: s > 0 ? -1 : 1, tol: 1e-12 * Tn } : undefined,
     });
@@ -103,6 +111,7 @@ export function solveFriction(p: FrictionParams): FrictionResult {
     t = sol.event.t;
     x = xe + sol.event.y[0];
     v = 0;
+    diss = sol.event.y[2];
     switches.push({ t, x });
   }
   const truncated = cut ? truncationNotice(cut, tReached, { tEnd: p.tEnd, shortestPeriod: p.zeta < 1 ? Tn : undefined }, cap) : false;
@@ -123,21 +132,27 @@ function phaseTolerance(u0: number, v: number, wn: number, span: number): [numbe
   return [Number.isFinite(x) ? 1e-12 * x : 1e-12, Number.isFinite(r) ? 1e-12 * r : 1e-12];
 }
 
+/** Where and when the block sticks for good, and the energy dissipated by then. */
+interface Stuck extends FrictionSwitch { diss: number }
+
 function phaseTrajectory(
-  p: FrictionParams, phases: Phase[], stuck: FrictionSwitch | null, tReached: number, truncated: false | string,
+  p: FrictionParams, phases: Phase[], stuck: Stuck | null, tReached: number, truncated: false | string,
   stats: { steps: number; rejected: number; evaluations: number },
 ): Trajectory {
-  const y = new Float64Array(2);
+  const y = new Float64Array(3);
+  const { m, k } = p;
+  const frame = (t: number, x: number, v: number, Ff: number, diss: number): Frame =>
+    ({ t, x, v, Ff, KE: 0.5 * m * v * v, PE: 0.5 * k * x * x, Ediss: diss, Ein: 0 });
   return {
-    t0: 0, tEnd: p.tEnd, tReached, truncated, channels: FRICTION_CHANNELS, stats,
+    t0: 0, tEnd: p.tEnd, tReached, truncated, channels: FRICTION_ENERGY_CHANNELS, stats,
     at(tq: number): Frame {
-      if (Number.isNaN(tq)) return { t: NaN, x: NaN, v: NaN, Ff: NaN };
+      if (Number.isNaN(tq)) return frame(NaN, NaN, NaN, NaN, NaN);
       const t = Math.min(Math.max(tq, 0), tReached);
-      if (stuck && !(t < stuck.t)) return { t, x: stuck.x, v: 0, Ff: p.k * stuck.x };
+      if (stuck && !(t < stuck.t)) return frame(t, stuck.x, 0, p.k * stuck.x, stuck.diss);
       const ph = phases[lastStartingBy(phases, t)];
-      if (!ph) return { t, x: p.x0, v: p.v0, Ff: 0 }; // tEnd ≤ 0: nothing was solved
+      if (!ph) return frame(t, p.x0, p.v0, 0, 0); // tEnd ≤ 0: nothing was solved
       ph.sol.at(t, y);
-      return { t, x: ph.xe + y[0], v: y[1], Ff: ph.Ff };
+      return frame(t, ph.xe + y[0], y[1], ph.Ff, y[2]);
     },
   };
 }

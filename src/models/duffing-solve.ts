@@ -1,27 +1,34 @@
 /**
  * The `duffing` time history from our integrator (equations in duffing.ts): state [x, ẋ, θ], channels
- *   x (m), v (m/s), F = F0 cos θ (N), forcingFreq = Ω(t) (rad/s).
+ *   x (m), v (m/s), F = F0 cos θ (N), forcingFreq = Ω(t) (rad/s); KE = ½ m ẋ², PE = ½ k x² + ¼ k3 x⁴ (zero at x = 0;
+ *   a softening spring's is positive inside its barrier, where the run stays), Ediss = ∫ c ẋ² dt,
+ *   Ein = ∫ F ẋ dt (J; the last two integrated as extra states, energy-rates.ts).
  * A softening run (k3 < 0) stops with a plain notice when |x| first exceeds the barrier √(k/|k3|): tReached is
  * the last time inside it, and nothing past it is ever shown (so no run-away values and never NaN).
  */
 import type { Trajectory } from '../core/trajectory.ts';
-import { duffingRhs, forcingFrequencyAt, softeningBarrier, type DuffingParams } from './duffing.ts';
+import { duffingDamping, duffingRhs, forcingFrequencyAt, softeningBarrier, type DuffingParams } from './duffing.ts';
 import { lastTimeInsideBarrier, truncateAt } from './duffing-barrier.ts';
 import { integrate } from './integrate.ts';
+import { withEnergyRates } from './energy-rates.ts';
+import { ENERGY_KEYS } from '../core/energy-channels.ts';
 
-export const DUFFING_CHANNELS = ['x', 'v', 'F', 'forcingFreq'] as const;
+export const DUFFING_CHANNELS = ['x', 'v', 'F', 'forcingFreq', ...ENERGY_KEYS] as const;
 
 export function solveDuffing(p: DuffingParams): Trajectory {
+  const c = duffingDamping(p);
   const amp = displacementScale(p);
   const wEff = Math.sqrt((p.k + Math.max(p.k3, 0) * amp * amp) / p.m);
   const wMax = Math.max(wEff, p.Omega, p.sweep === 'on' ? p.Omega2 : 0);
   const traj = integrate(
     {
-      rhs: duffingRhs(p),
-      y0: [p.x0, p.v0, 0],
+      // [x, ẋ, θ, Ediss, Ein]: the dashpot dissipates c ẋ², the force puts in F0 cos θ · ẋ.
+      rhs: withEnergyRates(duffingRhs(p), 3, (_t, y) => c * y[1] * y[1], (_t, y) => p.F0 * Math.cos(y[2]) * y[1]),
+      y0: [p.x0, p.v0, 0, 0, 0],
       tEnd: p.tEnd,
-      scale: [amp, amp * wMax, Math.max(1, wMax * p.tEnd)],
+      scale: [amp, amp * wMax, Math.max(1, wMax * p.tEnd), 1, 1],
       shortestPeriod: (2 * Math.PI) / wMax,
+      errorDimension: 3,
     },
     DUFFING_CHANNELS,
     (t, y, out) => {
@@ -29,6 +36,8 @@ export function solveDuffing(p: DuffingParams): Trajectory {
       out[1] = y[1];
       out[2] = p.F0 * Math.cos(y[2]);
       out[3] = forcingFrequencyAt(p, t);
+      const x2 = y[0] * y[0];
+      out[4] = 0.5 * p.m * y[1] * y[1]; out[5] = 0.5 * p.k * x2 + 0.25 * p.k3 * x2 * x2; out[6] = y[3]; out[7] = y[4];
     },
   );
   const B = softeningBarrier(p);

@@ -2,7 +2,8 @@
  * The `forced` time history from our integrator (transient and steady state together):
  *   state y = [x, ẋ],  ẏ = [ẋ, (F̂ cos(Ωt) − c ẋ − k x)/m],  c = 2ζ√(km),  x(0) = x0, ẋ(0) = v0.
  * Channels: x (m), v (m/s), F = F̂ cos(Ωt) (N) and xs (m), the closed-form particular part (harmonic-force-steady.ts),
- * so that x − xs is the transient.
+ * so that x − xs is the transient; and the energy channels KE = ½ m ẋ², PE = ½ k x², Ediss = ∫ c ẋ² dt and
+ * Ein = ∫ F ẋ dt (J), the last two integrated as extra states (energy-rates.ts).
  */
 import type { Trajectory } from '../core/trajectory.ts';
 import { dampingCoefficient } from './free-vibration.ts';
@@ -10,8 +11,10 @@ import { oscillationPeriod } from './oscillator.ts';
 import { forceAmplitude, forcedNaturalFrequency, forcingFrequency, steadyAmplitude, type ForcedParams } from './harmonic-force.ts';
 import { particularSolution } from './harmonic-force-steady.ts';
 import { integrate } from './integrate.ts';
+import { withEnergyRates } from './energy-rates.ts';
+import { ENERGY_KEYS } from '../core/energy-channels.ts';
 
-export const FORCED_CHANNELS = ['x', 'v', 'F', 'xs'] as const;
+export const FORCED_CHANNELS = ['x', 'v', 'F', 'xs', ...ENERGY_KEYS] as const;
 
 export function solveForced(p: ForcedParams): Trajectory {
   const { m, k } = p;
@@ -23,14 +26,16 @@ export function solveForced(p: ForcedParams): Trajectory {
   const amp = displacementScale(p);
   return integrate(
     {
-      rhs: (t, y, d) => {
+      // [x, ẋ, Ediss, Ein]: the dashpot dissipates c ẋ², the force puts in F ẋ.
+      rhs: withEnergyRates((t, y, d) => {
         d[0] = y[1];
         d[1] = (Fh * Math.cos(W * t) - c * y[1] - k * y[0]) / m;
-      },
-      y0: [p.x0, p.v0],
+      }, 2, (_t, y) => c * y[1] * y[1], (t, y) => Fh * Math.cos(W * t) * y[1]),
+      y0: [p.x0, p.v0, 0, 0],
       tEnd: p.tEnd,
-      scale: [amp, amp * Math.max(wn, W)],
+      scale: [amp, amp * Math.max(wn, W), 1, 1],
       shortestPeriod: oscillationPeriod(wn, p.zeta, W),
+      errorDimension: 2,
     },
     FORCED_CHANNELS,
     (t, y, out) => {
@@ -38,6 +43,7 @@ export function solveForced(p: ForcedParams): Trajectory {
       out[1] = y[1];
       out[2] = Fh * Math.cos(W * t);
       out[3] = xs(t)[0];
+      out[4] = 0.5 * m * y[1] * y[1]; out[5] = 0.5 * k * y[0] * y[0]; out[6] = y[2]; out[7] = y[3];
     },
   );
 }

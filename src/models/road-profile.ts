@@ -36,6 +36,8 @@ export interface Road {
   kind: RoadKind;
   /** u(t) in m. */
   height(t: number): number;
+  /** u̇(t) in m/s (the road's vertical velocity under the tire: the work the road does goes through it). */
+  slope(t: number): number;
   /** Sorted times (s) where the road's shape changes formula. */
   breakpoints: readonly number[];
   /** Typical size of u (m), to scale the integrator's absolute tolerance. */
@@ -47,7 +49,7 @@ export interface Road {
    * since then, with its breakpoints in s. Doubles near 0.5 s are 1.1e-16 s apart, so a bump of 1e-13 s evaluated
    * by t has a phase error of 1e-3; evaluated by s it is exact.
    */
-  since?: { start: number; height(s: number): number; breakpoints: readonly number[] };
+  since?: { start: number; height(s: number): number; slope(s: number): number; breakpoints: readonly number[] };
 }
 
 export interface RoadParams {
@@ -71,17 +73,22 @@ export function makeRoad(p: RoadParams, tEnd?: number): Road {
 }
 
 export function sineRoad(Z: number, Omega: number): Road {
-  return { kind: 'sine', height: (t) => Z * Math.sin(Omega * t), breakpoints: [], amplitude: Math.abs(Z), rate: Omega };
+  return {
+    kind: 'sine', height: (t) => Z * Math.sin(Omega * t), slope: (t) => Z * Omega * Math.cos(Omega * t),
+    breakpoints: [], amplitude: Math.abs(Z), rate: Omega,
+  };
 }
 
 export function bumpRoad(Z: number, length: number, speed: number, t0 = OBSTACLE_TIME): Road {
   const d = length / speed;
   const t1 = t0 + d;
   const local = (s: number): number => (s <= 0 || s >= d ? 0 : 0.5 * Z * (1 - Math.cos((2 * Math.PI * s) / d)));
+  const localSlope = (s: number): number => (s <= 0 || s >= d ? 0 : ((Math.PI * Z) / d) * Math.sin((2 * Math.PI * s) / d));
   const height = (t: number): number => (t <= t0 || t >= t1 ? 0 : local(t - t0));
+  const slope = (t: number): number => (t <= t0 || t >= t1 ? 0 : localSlope(t - t0));
   return {
-    kind: 'bump', height, breakpoints: [t0, t1], amplitude: Math.abs(Z), rate: (2 * Math.PI) / d,
-    since: { start: t0, height: local, breakpoints: [d] },
+    kind: 'bump', height, slope, breakpoints: [t0, t1], amplitude: Math.abs(Z), rate: (2 * Math.PI) / d,
+    since: { start: t0, height: local, slope: localSlope, breakpoints: [d] },
   };
 }
 
@@ -94,10 +101,16 @@ export function stepRoad(Z: number, speed: number, t0 = OBSTACLE_TIME, width = S
     const x = s / d;
     return Z * x * x * x * (10 + x * (-15 + 6 * x));
   };
+  const localSlope = (s: number): number => {
+    if (s <= 0 || s >= d) return 0;
+    const x = s / d, q = x * (1 - x);
+    return ((30 * Z) / d) * q * q; // d/ds of the smoothstep: 30 ξ² (1 − ξ)² / d
+  };
   const height = (t: number): number => (t <= t0 ? 0 : t >= t1 ? Z : local(t - t0));
+  const slope = (t: number): number => (t <= t0 || t >= t1 ? 0 : localSlope(t - t0));
   return {
-    kind: 'step', height, breakpoints: [t0, t1], amplitude: Math.abs(Z), rate: (2 * Math.PI) / d,
-    since: { start: t0, height: local, breakpoints: [d] },
+    kind: 'step', height, slope, breakpoints: [t0, t1], amplitude: Math.abs(Z), rate: (2 * Math.PI) / d,
+    since: { start: t0, height: local, slope: localSlope, breakpoints: [d] },
   };
 }
 
@@ -139,6 +152,14 @@ export function profileHeight(p: RoadProfile, s: number): number {
   return h;
 }
 
+/** dh/ds (m/m) at distance s (m) along the road. */
+export function profileSlope(p: RoadProfile, s: number): number {
+  let h = 0;
+  const w = 2 * Math.PI * s;
+  for (let i = 0; i < p.n.length; i++) h -= 2 * Math.PI * p.n[i] * p.amp[i] * Math.sin(w * p.n[i] + p.phase[i]);
+  return h;
+}
+
 /** The height's standard deviation √(Σ A_i²/2) (m). */
 export function profileRms(p: RoadProfile): number {
   let v = 0;
@@ -154,6 +175,9 @@ export function randomRoad(profile: RoadProfile, speed: number, tEnd?: number): 
   const h0 = profileHeight(profile, 0);
   const exact = (t: number): number => profileHeight(profile, speed * t) - h0;
   const rate = 2 * Math.PI * profile.n[profile.n.length - 1] * speed;
-  const height = tEnd !== undefined && tEnd > 0 ? piecewiseChebyshev(exact, 0, tEnd, 16 / rate, 32) : exact;
-  return { kind: 'random', height, breakpoints: [], amplitude: profileRms(profile), rate };
+  const exactSlope = (t: number): number => speed * profileSlope(profile, speed * t);
+  const table = tEnd !== undefined && tEnd > 0;
+  const height = table ? piecewiseChebyshev(exact, 0, tEnd, 16 / rate, 32) : exact;
+  const slope = table ? piecewiseChebyshev(exactSlope, 0, tEnd, 16 / rate, 32) : exactSlope;
+  return { kind: 'random', height, slope, breakpoints: [], amplitude: profileRms(profile), rate };
 }

@@ -50,7 +50,7 @@ describe('absorber definition against the spec', () => {
   });
 
   it('has the spec\'s channels and derived values', () => {
-    expect(absorber.channels.map((c) => c.key)).toEqual(['x1', 'x2', 'F']);
+    expect(absorber.channels.map((c) => c.key)).toEqual(['x1', 'x2', 'F', 'KE', 'PE', 'Ediss', 'Ein']);
     expect(absorber.derived.map((d) => d.key)).toEqual(['wp', 'wa', 'w', 'frf']);
     const v = absorber.derive(p0).values;
     expect(v.wp).toBeCloseTo(Math.sqrt(200), 13);

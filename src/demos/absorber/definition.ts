@@ -1,4 +1,6 @@
 /** `absorber`: the pure definition (parameters, model binding, outputs) of the tuned vibration absorber demo. */
+import { withEnergyRates } from '../../models/energy-rates.ts';
+import { ENERGY_CHANNELS, ENERGY_KEYS } from '../../core/energy-channels.ts';
 import { defineDemo } from '../../core/demo-model.ts';
 import { num } from '../../core/param-builders.ts';
 import { integrate } from '../../models/integrate.ts';
@@ -32,6 +34,7 @@ export const absorber = defineDemo({
     { key: 'x1', label: 'Main mass displacement', symbol: 'x₁', unit: 'm' },
     { key: 'x2', label: 'Absorber displacement', symbol: 'x₂', unit: 'm' },
     { key: 'F', label: 'Force on the main mass', symbol: 'F', unit: 'N' },
+    ...ENERGY_CHANNELS,
   ],
   derived: [
     { key: 'wp', label: 'Main system alone', symbol: 'ω_p', unit: 'rad/s' },
@@ -87,11 +90,23 @@ export const absorber = defineDemo({
     // Size of the motion: the static deflection F0/k1, and at most the resonance growth is left to rtol.
     const A = q.F0 > 0 ? q.F0 / q.k1 : 1;
     const breakpoints: number[] = [];
+    const { m1, k1, k2, c2, F0, Omega } = q;
+    const m2 = q.mu * m1;
+    // [x1, x2, ẋ1, ẋ2, Ediss, Ein]: the damper dissipates c2 (ẋ1 − ẋ2)², the force on m1 puts in F ẋ1.
+    const rhs = withEnergyRates(absorberRhs(q, F0, Omega), 4,
+      (_t, y) => { const dv = y[2] - y[3]; return c2 * dv * dv; },
+      (t, y) => F0 * Math.sin(Omega * t) * y[2]);
     return integrate(
-      { rhs: absorberRhs(q, q.F0, q.Omega), y0: [0, 0, 0, 0], tEnd: q.tEnd, scale: [A, A, A * wMax, A * wMax], breakpoints,
-        shortestPeriod: (2 * Math.PI) / wMax },
-      ['x1', 'x2', 'F'],
-      (t, y, out) => { out[0] = y[0]; out[1] = y[1]; out[2] = q.F0 * Math.sin(q.Omega * t); },
+      { rhs, y0: [0, 0, 0, 0, 0, 0], tEnd: q.tEnd, scale: [A, A, A * wMax, A * wMax, 1, 1], breakpoints,
+        shortestPeriod: (2 * Math.PI) / wMax, errorDimension: 4 },
+      ['x1', 'x2', 'F', ...ENERGY_KEYS],
+      (t, y, out) => {
+        out[0] = y[0]; out[1] = y[1]; out[2] = F0 * Math.sin(Omega * t);
+        const dx = y[1] - y[0];
+        out[3] = 0.5 * (m1 * y[2] * y[2] + m2 * y[3] * y[3]);
+        out[4] = 0.5 * (k1 * y[0] * y[0] + k2 * dx * dx);
+        out[5] = y[4]; out[6] = y[5];
+      },
     );
   },
 });

@@ -1,4 +1,5 @@
 /** `duffing`: the pure definition (parameters, model binding, outputs) of the Duffing oscillator demo. */
+import { ENERGY_CHANNELS } from '../../core/energy-channels.ts';
 import { defineDemo } from '../../core/demo-model.ts';
 import { num, words } from '../../core/param-builders.ts';
 import { duffingDerived, backboneFrequency } from '../../models/duffing-derived.ts';
@@ -32,6 +33,8 @@ export const duffing = defineDemo({
     { key: 'v', label: 'Velocity', symbol: 'v', unit: 'm/s' },
     { key: 'F', label: 'Applied force', symbol: 'F', unit: 'N' },
     { key: 'forcingFreq', label: 'Forcing frequency', symbol: 'Ω(t)', unit: 'rad/s' },
+
+    ...ENERGY_CHANNELS,
   ],
   derived: [
     { key: 'wn', label: 'Natural frequency (small motion)', symbol: 'ω_n', unit: 'rad/s' },

@@ -2,6 +2,7 @@
  * `forced`: the pure definition (parameters, model binding, outputs) of the harmonic-force demo. The physics is
  * src/models/harmonic-force*.ts; this file binds the spec's keys to it and adds the page's plain-language notes.
  */
+import { ENERGY_CHANNELS } from '../../core/energy-channels.ts';
 import { defineDemo } from '../../core/demo-model.ts';
 import { num, words } from '../../core/param-builders.ts';
 import { isUndampedResonance } from '../../models/harmonic-force.ts';
@@ -38,6 +39,8 @@ export const forced = defineDemo({
     { key: 'v', label: 'Velocity', symbol: 'v', unit: 'm/s' },
     { key: 'F', label: 'Applied force', symbol: 'F', unit: 'N' },
     { key: 'xs', label: 'Steady-state part of x', symbol: 'x_s', unit: 'm' },
+
+    ...ENERGY_CHANNELS,
   ],
   derived: [
     { key: 'wn', label: 'Natural frequency', symbol: 'ω_n', unit: 'rad/s' },

@@ -5,6 +5,8 @@ import { integrate } from '../../models/integrate.ts';
 import { freeText } from './text.ts';
 import { dampingCoefficient, freeRhs, naturalFrequency, regimeOf } from '../../models/free-vibration.ts';
 import { naturalPeriod, oscillationPeriod } from '../../models/oscillator.ts';
+import { NO_INPUT, withEnergyRates } from '../../models/energy-rates.ts';
+import { ENERGY_CHANNELS, ENERGY_KEYS } from '../../core/energy-channels.ts';
 
 export const free = defineDemo({
   id: 'free',
@@ -22,6 +24,7 @@ export const free = defineDemo({
   channels: [
     { key: 'x', label: 'Displacement', symbol: 'x', unit: 'm' },
     { key: 'v', label: 'Velocity', symbol: 'v', unit: 'm/s' },
+    ...ENERGY_CHANNELS,
   ],
   derived: [
     { key: 'wn', label: 'Natural frequency', symbol: 'ω_n', unit: 'rad/s' },
@@ -57,10 +60,17 @@ export const free = defineDemo({
     // With ζ ≥ 1 nothing oscillates: the fast decay, not a period, sets the step, and a truncation notice then
     // counts the integrator's steps rather than oscillations that do not happen.
     const shortestPeriod = oscillationPeriod(wn, q.zeta);
+    const c = dampingCoefficient(q.zeta, q.k, q.m);
+    const { m, k } = q;
+    // [x, v, Ediss, Ein]: the dashpot dissipates c v²; nothing does work on the system.
+    const rhs = withEnergyRates(freeRhs(q), 2, (_t, y) => c * y[1] * y[1], NO_INPUT);
     return integrate(
-      { rhs: freeRhs(q), y0: [q.x0, q.v0], tEnd: q.tEnd, scale: [amp, amp * wn], shortestPeriod },
-      ['x', 'v'],
-      (_t, y, out) => { out[0] = y[0]; out[1] = y[1]; },
+      { rhs, y0: [q.x0, q.v0, 0, 0], tEnd: q.tEnd, scale: [amp, amp * wn, 1, 1], shortestPeriod, errorDimension: 2 },
+      ['x', 'v', ...ENERGY_KEYS],
+      (_t, y, out) => {
+        out[0] = y[0]; out[1] = y[1];
+        out[2] = 0.5 * m * y[1] * y[1]; out[3] = 0.5 * k * y[0] * y[0]; out[4] = y[2]; out[5] = y[3];
+      },
     );
   },
 });

@@ -1,4 +1,5 @@
 /** `friction`: the pure definition (parameters, model binding, outputs) of the Coulomb-friction demo. */
+import { ENERGY_CHANNELS } from '../../core/energy-channels.ts';
 import { defineDemo, type ParamsOfDemo } from '../../core/demo-model.ts';
 import { num } from '../../core/param-builders.ts';
 import { solveFriction, type FrictionParams, type FrictionResult } from '../../models/coulomb-friction.ts';
@@ -37,6 +38,8 @@ export const friction = defineDemo({
     { key: 'x', label: 'Displacement', symbol: 'x', unit: 'm' },
     { key: 'v', label: 'Velocity', symbol: 'v', unit: 'm/s' },
     { key: 'Ff', label: 'Friction force', symbol: 'F_f', unit: 'N' },
+
+    ...ENERGY_CHANNELS,
   ],
   derived: [
     { key: 'wn', label: 'Natural frequency', symbol: 'ω_n', unit: 'rad/s' },

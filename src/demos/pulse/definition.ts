@@ -10,6 +10,9 @@ import {
 } from '../../models/pulse-load.ts';
 import { pulsePeak } from '../../models/pulse-peak.ts';
 import { pulseText } from './text.ts';
+import type { Rhs } from '../../solvers/ode-types.ts';
+import { withEnergyRates } from '../../models/energy-rates.ts';
+import { ENERGY_CHANNELS, ENERGY_KEYS } from '../../core/energy-channels.ts';
 
 const PARAMS = [
     words('shape', 'Load shape', PULSE_SHAPES, 'rectangular', { ...PULSE_SHAPE_LABELS }),
@@ -33,6 +36,7 @@ export const pulse = defineDemo({
     { key: 'F', label: 'Load', symbol: 'F', unit: 'N' },
     { key: 'x', label: 'Displacement', symbol: 'x', unit: 'm' },
     { key: 'u', label: 'Normalized displacement x/(F₀/k)', symbol: 'u', unit: '' },
+    ...ENERGY_CHANNELS,
   ],
   derived: [
     { key: 'wn', label: 'Natural frequency', symbol: 'ω_n', unit: 'rad/s' },
@@ -82,24 +86,35 @@ function solveNormalized(p: PulseParams, xs: number): Trajectory {
   const w2 = wn * wn;
   // ωn² beyond the doubles (m = 5e-324 kg: ωn ≈ 6e162 rad/s): the same equation in τ = ωn t, u'' = f − u − 2ζu'.
   const tau = !Number.isFinite(w2);
+  // Energies in units of E = F0·xs = k xs² (J): the dashpot dissipates (c/k)·u̇² = (2ζ/ωn)·u̇² of them per second
+  // (2ζ u'² per unit τ), the load puts in f·u̇ (f·u'). KE = ½ m xs² u̇² = ½ E (u̇/ωn)² (½ E u'²).
+  const E = F0 * xs;
+  const motion: Rhs = tau
+    ? (s, y, d, seg) => { d[0] = y[1]; d[1] = segmentLoad(segs[seg], s / wn) - y[0] - 2 * zeta * y[1]; }
+    : (t, y, d, seg) => { d[0] = y[1]; d[1] = w2 * (segmentLoad(segs[seg], t) - y[0]) - 2 * zeta * wn * y[1]; };
+  const diss = tau ? 2 * zeta : (2 * zeta) / wn;
+  const rhs = withEnergyRates(motion, 2, (_t, y) => diss * y[1] * y[1],
+    (t, y, seg) => segmentLoad(segs[seg], tau ? t / wn : t) * y[1]);
+  const rate = tau ? 1 : 1 / wn;
   return integrate(
     {
       // Each step uses its own segment's load formula, so steps ending on a corner integrate it exactly.
-      rhs: tau
-        ? (s, y, d, seg) => { d[0] = y[1]; d[1] = segmentLoad(segs[seg], s / wn) - y[0] - 2 * zeta * y[1]; }
-        : (t, y, d, seg) => { d[0] = y[1]; d[1] = w2 * (segmentLoad(segs[seg], t) - y[0]) - 2 * zeta * wn * y[1]; },
+      rhs,
       timeScale: tau ? wn : undefined,
-      y0: [0, 0],
+      y0: [0, 0, 0, 0],
       tEnd: p.tEnd,
-      scale: [size, tau ? size : size * wn],
+      scale: [size, tau ? size : size * wn, 1, 1],
       breakpoints: loadBreakpoints(p.shape, p.td),
       shortestPeriod: oscillationPeriod(wn, p.zeta),
+      errorDimension: 2,
     },
-    ['F', 'x', 'u'],
+    ['F', 'x', 'u', ...ENERGY_KEYS],
     (t, y, out, seg) => {
       out[0] = F0 * segmentLoad(segs[seg], t);
       out[1] = y[0] * xs;
       out[2] = y[0];
+      const v = y[1] * rate;
+      out[3] = 0.5 * E * v * v; out[4] = 0.5 * E * y[0] * y[0]; out[5] = E * y[2]; out[6] = E * y[3];
     },
   );
 }
@@ -114,23 +129,26 @@ function solveDirect(p: PulseParams, xs: number): Trajectory {
   const segs = loadSegments(p.shape, p.td);
   const { m, k, F0 } = p;
   const size = Math.max((F0 * p.tEnd * p.tEnd) / (2 * m), Number.MIN_VALUE);
+  const motion: Rhs = (t, y, d, seg) => {
+    d[0] = y[1];
+    d[1] = (F0 * segmentLoad(segs[seg], t) - c * y[1] - k * y[0]) / m;
+  };
   return integrate(
     {
-      rhs: (t, y, d, seg) => {
-        d[0] = y[1];
-        d[1] = (F0 * segmentLoad(segs[seg], t) - c * y[1] - k * y[0]) / m;
-      },
-      y0: [0, 0],
+      rhs: withEnergyRates(motion, 2, (_t, y) => c * y[1] * y[1], (t, y, seg) => F0 * segmentLoad(segs[seg], t) * y[1]),
+      y0: [0, 0, 0, 0],
       tEnd: p.tEnd,
-      scale: [size, size / p.tEnd],
+      scale: [size, size / p.tEnd, 1, 1],
       breakpoints: loadBreakpoints(p.shape, p.td),
       shortestPeriod: oscillationPeriod(wn, p.zeta),
+      errorDimension: 2,
     },
-    ['F', 'x', 'u'],
+    ['F', 'x', 'u', ...ENERGY_KEYS],
     (t, y, out, seg) => {
       out[0] = F0 * segmentLoad(segs[seg], t);
       out[1] = y[0];
       out[2] = y[0] / xs;
+      out[3] = 0.5 * m * y[1] * y[1]; out[4] = 0.5 * k * y[0] * y[0]; out[5] = y[2]; out[6] = y[3];
     },
   );
 }

@@ -9,6 +9,8 @@ import {
 } from '../../models/quarter-car.ts';
 import { makeRoad, ROAD_KINDS } from '../../models/road-profile.ts';
 import { quarterCarText } from './text.ts';
+import { withEnergyRates } from '../../models/energy-rates.ts';
+import { ENERGY_CHANNELS, ENERGY_KEYS } from '../../core/energy-channels.ts';
 
 export const quarterCar = defineDemo({
   id: 'quarter-car',
@@ -38,6 +40,8 @@ export const quarterCar = defineDemo({
     { key: 'bodyAcc', label: 'Body acceleration', symbol: 'ÿ', unit: 'm/s²' },
     { key: 'suspTravel', label: 'Suspension travel', symbol: 'y − x', unit: 'm' },
     { key: 'tireDefl', label: 'Tire deflection', symbol: 'x − u', unit: 'm' },
+
+    ...ENERGY_CHANNELS,
   ],
   derived: [
     { key: 'w', label: 'Undamped natural frequencies (body, wheel hop)', symbol: 'ω', unit: 'rad/s' },
@@ -107,15 +111,25 @@ export const quarterCar = defineDemo({
     const A = motionSize(road, wHop);
     const fastest = Math.max(wHop, road.kind === 'bump' || road.kind === 'step' ? 0 : road.rate);
     const u = road.height;
+    const localSlope = road.since?.slope ?? road.slope;
+    const { mBody, mWheel, kSusp, kTire, cSusp } = q;
+    // [y, x, ẏ, ẋ, Ediss, Ein]: the damper dissipates cSusp (ẏ − ẋ)²; the road, moving at u̇, pushes the tire with
+    // −kTire (x − u), so it puts in −kTire (x − u)·u̇.
+    const rhs = withEnergyRates(quarterCarRhs(q, local), 4,
+      (_t, y) => { const dv = y[2] - y[3]; return cSusp * dv * dv; },
+      (s, y) => -kTire * (y[1] - local(s)) * localSlope(s));
     return integrate(
-      { rhs: quarterCarRhs(q, local), y0: [0, 0, 0, 0], tEnd: q.tEnd, startsAt: start, scale: [A, A, A * wHop, A * wHop],
-        breakpoints: bps, shortestPeriod: (2 * Math.PI) / fastest },
-      ['body', 'wheel', 'road', 'bodyAcc', 'suspTravel', 'tireDefl'],
+      { rhs, y0: [0, 0, 0, 0, 0, 0], tEnd: q.tEnd, startsAt: start, scale: [A, A, A * wHop, A * wHop, 1, 1],
+        breakpoints: bps, shortestPeriod: (2 * Math.PI) / fastest, errorDimension: 4 },
+      ['body', 'wheel', 'road', 'bodyAcc', 'suspTravel', 'tireDefl', ...ENERGY_KEYS],
       (t, y, out) => {
         const ut = u(t);
         out[0] = y[0]; out[1] = y[1]; out[2] = ut;
         out[3] = bodyAcceleration(q, y);
         out[4] = y[0] - y[1]; out[5] = y[1] - ut;
+        out[6] = 0.5 * (mBody * y[2] * y[2] + mWheel * y[3] * y[3]);
+        out[7] = 0.5 * (kSusp * out[4] * out[4] + kTire * out[5] * out[5]);
+        out[8] = y[4]; out[9] = y[5];
       },
     );
   },
