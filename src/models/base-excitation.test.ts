@@ -3,7 +3,7 @@ import fc from 'fast-check';
 import fs from 'node:fs';
 import { base } from '../demos/base/definition.ts';
 import { defaults } from '../core/param.ts';
-import { baseExact, phase, transmissibility, type BaseParams } from './base-excitation.ts';
+import { baseExact, baseFrf, phase, transmissibility, type BaseParams } from './base-excitation.ts';
 import { sharedPath } from '../../tests/support/shared-dir.ts';
 import { expectHeld } from '../../tests/support/reference-fixture.ts';
 
@@ -132,5 +132,29 @@ describe('base excitation: properties', () => {
     expect(d.values.TR).toBeNull();
     expect(d.values.phase).toBeNull();
     expect(d.notes.length).toBe(1);
+  });
+});
+
+describe('base frf (the spec\'s Added derived)', () => {
+  it('TR, phase and |W/Z| on r = 0 … 4 step 0.01 match a direct complex solve of (k − mΩ² + icΩ)X = (k + icΩ)Z, W = X − Z', () => {
+    for (const zeta of [0, 0.05, 0.3, 1]) {
+      const m = 2, k = 300, c = 2 * zeta * Math.sqrt(k * m), wn = Math.sqrt(k / m);
+      const f = baseFrf(zeta);
+      expect(f.r.length).toBe(401);
+      f.r.forEach((r, i) => {
+        expect(r).toBe(i / 100);
+        const W = r * wn;
+        // X = (k + icΩ) / (k − mΩ² + icΩ) · Z with Z = 1, by hand in real arithmetic.
+        const ar = k - m * W * W, ai = c * W, br = k, bi = c * W, d = ar * ar + ai * ai;
+        if (d === 0) {
+          expect([f.TR[i], f.phase[i], f.Wrel[i]]).toEqual([null, null, null]);
+          return;
+        }
+        const xr = (br * ar + bi * ai) / d, xi = (bi * ar - br * ai) / d;
+        expect(f.TR[i]).toBeCloseTo(Math.hypot(xr, xi), 10);
+        expect(f.Wrel[i]).toBeCloseTo(Math.hypot(xr - 1, xi), 10);
+        expect(f.phase[i]).toBeCloseTo(Math.atan2(-xi, xr) < -1e-15 ? Math.atan2(-xi, xr) + 2 * Math.PI : Math.max(0, Math.atan2(-xi, xr)), 9);
+      });
+    }
   });
 });

@@ -77,6 +77,15 @@ export function curvePlot(container: HTMLElement, spec: CurvePlotSpec): PlotView
       // Labels go where they cover no other label, inside the plotting area, or are dropped (label-place.ts).
       const [xl, xr] = f.x.range(), [bottom, top] = f.y.range();
       const labels = labelPlacer({ x0: xl, y0: top, x1: xr, y1: bottom });
+      // A curve's own label beside its point nearest x = at (the faint reference curves), placed after the others.
+      const tagCurve = (c: Curve, at: number, sx: number, sy: number): void => {
+        let j = 0;
+        for (let i = 1; i < c.x.length; i++) if (Math.abs(c.x[i] - at) < Math.abs(c.x[j] - at)) j = i;
+        const x = f.x(c.x[j] * sx), y = f.y(c.y[j] * sy);
+        if (!Number.isFinite(x) || !Number.isFinite(y)) return;
+        const spot = labels.place([{ x: x + 4, y: y - 4, anchor: 'start' }, { x: x + 4, y: y + 12, anchor: 'start' }, { x: x - 4, y: y - 4, anchor: 'end' }], c.label!, 11);
+        if (spot) svgEl('text', { class: 'curve-tag', x: spot.x, y: spot.y, 'text-anchor': spot.anchor }, markersG).textContent = c.label!;
+      };
       for (const g of guides) {
         const x = f.x(g.x * fx);
         if (!Number.isFinite(x)) continue;
@@ -105,6 +114,7 @@ export function curvePlot(container: HTMLElement, spec: CurvePlotSpec): PlotView
           if (!spot) t.setAttribute('display', 'none');
         }
       }
+      for (const c of curves) if (c.tagAt !== undefined && c.label) tagCurve(c, c.tagAt, fx, fy);
       markersG.dataset.count = String(markers.length);
       if (knob) {
         const m = markers[0], x = m ? f.x(m.x * fx) : NaN, y = m ? f.y(m.y * fy) : NaN;

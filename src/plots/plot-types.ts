@@ -40,6 +40,8 @@ export interface Curve {
   label?: string;
   /** An index into the series palette, or a full style; 'faint' for background curves. */
   style?: number | 'faint' | SeriesStyle;
+  /** Write the label on the plot beside the curve's point nearest this x (where it covers no other label). */
+  tagAt?: number;
 }
 
 export interface Marker {

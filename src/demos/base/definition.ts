@@ -51,7 +51,7 @@ export const base = defineDemo({
       notes.push('TR = √(1 + (2ζr)²)/√((1 − r²)² + (2ζr)²) is larger than the largest double (about 1.8e308) so close to undamped resonance: it is not given.');
     }
     const frf = baseFrf(p.zeta);
-    if (p.zeta === 0) notes.push('ζ = 0: at r = 1 on the frf grid there is no steady state (null).');
+    // Undamped, the frf point at r = 1 is null (no steady state there), as TR and the phase are at r = 1.
     return { values: { wn, Omega: p.r * wn, TR, phase: ph, frf }, notes };
   },
   solve(p) {

@@ -12,6 +12,7 @@ export const baseText: DemoText = {
     String.raw`z = Z\cos\Omega t,\qquad r = \Omega/\omega_n`,
     String.raw`\mathrm{TR} = \frac{X}{Z} = \sqrt{\frac{1 + (2\zeta r)^2}{(1 - r^2)^2 + (2\zeta r)^2}}`,
     String.raw`\tan\varphi = \frac{2\zeta r^3}{1 - r^2 + (2\zeta r)^2}`,
+    String.raw`\left|\frac{W}{Z}\right| = \frac{r^2}{\sqrt{(1 - r^2)^2 + (2\zeta r)^2}},\qquad w = x - z`,
   ],
   about: String.raw`<p>The wall, here the <em>base</em>, is shaken with $z = Z\cos\Omega t$, and the spring and dashpot pass
   the motion on to the block: a machine on a vibrating floor, an instrument in a vehicle, a building on moving
@@ -32,7 +33,19 @@ export const baseText: DemoText = {
   $\omega_d$ is added, and it decays like $e^{-\zeta\omega_n t}$. TR and $\varphi$ describe what is left after it
   has gone. Undamped at $r = 1$ there is no steady state: the amplitude grows in proportion to time. The relative
   motion $w = x - z$ is the stretch of the mount (the force it carries is $kw + c\dot w$); for $r \gg 1$ the block
-  stands almost still and $w \approx -z$, the principle of the seismometer.</p>
+  stands almost still and $w \approx -z$.</p>
+  <p>The third plot, $|W/Z|$ against $r$, is the principle of vibration instruments, which measure the relative
+  motion $w$ of a small mass in a case fixed to the thing that vibrates. A <strong>seismometer</strong> works far
+  above its natural frequency ($r \gg 1$): $|W/Z| \to 1$, the mass stays still and $w$ is the base's displacement
+  (so its $\omega_n$ is made low, a soft spring). An <strong>accelerometer</strong> works far below it
+  ($r \ll 1$): $|W/Z| \approx r^2$, so $w \approx -\ddot z/\omega_n^2$ is proportional to the base's
+  acceleration (so its $\omega_n$ is made high, a stiff spring); $\zeta \approx 0.7$ keeps $|W/Z|/r^2$ flat
+  furthest. The faint curves are labelled with their $\zeta$; the phase is shown in degrees when the display
+  settings ask for them.</p>
+  <p>Energy: the energy plot follows the block's kinetic energy, the spring's potential energy $\tfrac12 k w^2$,
+  the energy the dashpot has dissipated and the work the moving base has done on the system,
+  $E_{in} = -\int (k w + c \dot w)\,\dot z\,dt$; their balance $KE + PE + E_{diss} - E_{in}$ stays at its
+  starting value.</p>
   <p>The curves are computed by an adaptive Dormand–Prince 5(4) integrator at a relative tolerance of $10^{-10}$
   and checked against the exact solution. The drawing exaggerates both displacements by the same factor; the scale
   bar gives the true size.</p>`,

@@ -1,6 +1,6 @@
 /**
  * `base`: the wall (the base) moves with z(t) and the block follows with x(t); x and z, the stretch w = x − z,
- * and the transmissibility and phase against r with the current r marked.
+ * the transmissibility, the phase and the relative motion |W/Z| against r with the current r marked.
  */
 import type { DerivedValues, ParamsOfDemo } from '../../core/demo-model.ts';
 import type { Params } from '../../core/param.ts';
@@ -9,10 +9,10 @@ import type { SceneSpec } from '../../scene/scene-spec.ts';
 import { label } from '../../scene/parts.ts';
 import { formatValue } from '../../core/format.ts';
 import { springDamperBlock } from '../shared/spring-damper-block-scene.ts';
-import { transmissibility } from '../../models/base-excitation.ts';
+import { isUndampedResonance, relativeTransmissibility, transmissibility } from '../../models/base-excitation.ts';
 import { base } from './definition.ts';
 import { baseDisplayAmplitude } from './display-amplitude.ts';
-import { phaseCurves, rRange, transmissibilityCurves } from './response-curves.ts';
+import { phaseCurves, relativeCurves, rRange, transmissibilityCurves } from './response-curves.ts';
 
 /** The SDOF scene with a fixed caption over the wall, so the moving wall reads as the shaken base. */
 function withBaseLabel<P extends Params, D extends DerivedValues>(inner: SceneSpec<P, D>): SceneSpec<P, D> {
@@ -26,7 +26,7 @@ function withBaseLabel<P extends Params, D extends DerivedValues>(inner: SceneSp
   };
 }
 
-const R_AXIS = { label: 'Frequency ratio r = Ω/ωn (faint: ζ = 0.05 … 1)', unit: '' };
+const R_AXIS = { label: 'Frequency ratio r = Ω/ωn (faint: ζ = 0.05 … 1, labelled)', unit: '' };
 
 type P = ParamsOfDemo<typeof base>;
 
@@ -79,6 +79,23 @@ export const baseView = defineView({
       markerDrag: { key: 'r', name: 'Marker' },
       xDomain: (p) => rRange(p.r),
       yDomain: () => [0, Math.PI],
+    },
+    {
+      kind: 'curve', id: 'wrel', title: 'Relative motion |W/Z| (seismometer, accelerometer)',
+      x: R_AXIS, y: { label: '|W/Z|', unit: '', scale: 'log' },
+      curves: (p) => relativeCurves(rRange(p.r)[1], p.zeta),
+      markers: (p) => {
+        const w = relativeTransmissibility(p.r, p.zeta);
+        return !isUndampedResonance(p.r, p.zeta) && Number.isFinite(w) && w > 0 ? [{ x: p.r, y: w, label: `|W/Z| = ${formatValue(w, 3)}` }] : [];
+      },
+      guides: () => [{ x: 1, label: 'r = 1' }],
+      markerDrag: { key: 'r', name: 'Marker' },
+      xDomain: (p) => rRange(p.r),
+      // From r² ≈ 1e-3 (an accelerometer's range, r ≈ 0.03) to the resonance peak; widened to keep the marker in view.
+      yDomain: (p) => {
+        const w = relativeTransmissibility(p.r, p.zeta);
+        return Number.isFinite(w) && w > 0 ? [Math.min(1e-3, w / 1.5), Math.max(30, w * 1.5)] : [1e-3, 30];
+      },
     },
   ],
 });
