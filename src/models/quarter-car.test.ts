@@ -133,3 +133,27 @@ describe('ride metrics for the page', () => {
     expect(firstLiftoff(traj, 1.5)).toBeNull();
   });
 });
+
+describe('quarter-car frf A, S, T (the spec\'s Added fields)', () => {
+  // Cramer's rule on the 2×2 dynamic stiffness, in complex numbers by hand: D = (a)(b) − e², Y = e·kT/D,
+  // X = a·kT/D with a = kS − mB Ω² + icΩ, b = kS + kT − mW Ω² + icΩ, e = kS + icΩ.
+  type C = [number, number];
+  const mul = (p: C, q: C): C => [p[0] * q[0] - p[1] * q[1], p[0] * q[1] + p[1] * q[0]];
+  const div = (p: C, q: C): C => { const d = q[0] * q[0] + q[1] * q[1]; return [(p[0] * q[0] + p[1] * q[1]) / d, (p[1] * q[0] - p[0] * q[1]) / d]; };
+  const abs = (p: C): number => Math.hypot(p[0], p[1]);
+  it('match Ω²|Y|, |Y − X| and |X − 1| of a Cramer solve on the spec grid', () => {
+    for (const car of [{ mBody: 2000, mWheel: 250, kSusp: 8e4, kTire: 8e5, cSusp: 1e4 }, { mBody: 400, mWheel: 40, kSusp: 2e4, kTire: 2e5, cSusp: 1700 }]) {
+      const f = quarterCarFrf(car, frfOmegaGrid());
+      f.Omega.forEach((w, i) => {
+        const a: C = [car.kSusp - car.mBody * w * w, car.cSusp * w], b: C = [car.kSusp + car.kTire - car.mWheel * w * w, car.cSusp * w];
+        const e: C = [car.kSusp, car.cSusp * w];
+        const ee = mul(e, e), D: C = [mul(a, b)[0] - ee[0], mul(a, b)[1] - ee[1]];
+        const Y = div([e[0] * car.kTire, e[1] * car.kTire], D), X = div([a[0] * car.kTire, a[1] * car.kTire], D);
+        const rel = (ours: number | null, ref: number): number => Math.abs(ours! - ref) / ref;
+        expect(rel(f.A[i], w * w * abs(Y))).toBeLessThan(1e-9);
+        expect(rel(f.S[i], abs([Y[0] - X[0], Y[1] - X[1]]))).toBeLessThan(1e-9);
+        expect(rel(f.T[i], abs([X[0] - 1, X[1]]))).toBeLessThan(1e-9);
+      });
+    }
+  });
+});

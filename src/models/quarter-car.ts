@@ -76,18 +76,31 @@ export function roadTransfer(p: QuarterCarParams, Omega: number): { Y: [number, 
   return s && { Y: [s.re[0], s.im[0]], X: [s.re[1], s.im[1]] };
 }
 
+/** The spec's FRF per unit road: |Y/U|, |X/U|, body acceleration Ω²|Y/U| (1/s²), suspension travel |Y − X|/|U| and tire deflection |X − U|/|U|. */
+export type QuarterCarFrf = {
+  Omega: number[];
+  Y: (number | null)[];
+  X: (number | null)[];
+  A: (number | null)[];
+  S: (number | null)[];
+  T: (number | null)[];
+};
+
 /**
- * |Y/U| and |X/U| on the given frequencies; null at an exact undamped resonance, where no steady state exists
- * (the spec's value that does not exist).
+ * The FRF on the given frequencies; null at an exact undamped resonance, where no steady state exists (the spec's
+ * value that does not exist).
  */
-export function quarterCarFrf(p: QuarterCarParams, Omega: readonly number[]): { Omega: number[]; Y: (number | null)[]; X: (number | null)[] } {
-  const Y: (number | null)[] = [], X: (number | null)[] = [];
+export function quarterCarFrf(p: QuarterCarParams, Omega: readonly number[]): QuarterCarFrf {
+  const out: QuarterCarFrf = { Omega: [...Omega], Y: [], X: [], A: [], S: [], T: [] };
   for (const w of Omega) {
     const r = roadTransfer(p, w);
-    Y.push(r ? Math.hypot(r.Y[0], r.Y[1]) : null);
-    X.push(r ? Math.hypot(r.X[0], r.X[1]) : null);
+    out.Y.push(r ? Math.hypot(r.Y[0], r.Y[1]) : null);
+    out.X.push(r ? Math.hypot(r.X[0], r.X[1]) : null);
+    out.A.push(r ? w * w * Math.hypot(r.Y[0], r.Y[1]) : null);
+    out.S.push(r ? Math.hypot(r.Y[0] - r.X[0], r.Y[1] - r.X[1]) : null);
+    out.T.push(r ? Math.hypot(r.X[0] - 1, r.X[1]) : null);
   }
-  return { Omega: [...Omega], Y, X };
+  return out;
 }
 
 /**

@@ -63,11 +63,11 @@ describe('quarter-car definition against the spec', () => {
 
   it('has the spec\'s channels and derived values', () => {
     const ch = /Channels:([\s\S]*?)Derived:/.exec(section)![1].match(/`(\w+)`/g)!.map((s) => s.slice(1, -1));
-    expect(quarterCar.channels.map((c) => c.key)).toEqual(ch);
+    expect(quarterCar.channels.map((c) => c.key)).toEqual([...ch, 'KE', 'PE', 'Ediss', 'Ein']);
     expect(quarterCar.derived.map((d) => d.key)).toEqual(['w', 'frf']);
     const v = quarterCar.derive(p0).values;
     const frf = v.frf;
-    expect(Object.keys(frf)).toEqual(['Omega', 'Y', 'X']);
+    expect(Object.keys(frf)).toEqual(['Omega', 'Y', 'X', 'A', 'S', 'T']);
     expect(frf.Omega.length).toBe(200);
     expect(frf.Omega[0]).toBeCloseTo(0.1, 14);
     expect(frf.Omega[199]).toBeCloseTo(200, 11);
