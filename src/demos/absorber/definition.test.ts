@@ -51,12 +51,12 @@ describe('absorber definition against the spec', () => {
 
   it('has the spec\'s channels and derived values', () => {
     expect(absorber.channels.map((c) => c.key)).toEqual(['x1', 'x2', 'F', 'KE', 'PE', 'Ediss', 'Ein']);
-    expect(absorber.derived.map((d) => d.key)).toEqual(['wp', 'wa', 'w', 'frf']);
+    expect(absorber.derived.map((d) => d.key)).toEqual(['wp', 'wa', 'w', 'frf', 'peaks']);
     const v = absorber.derive(p0).values;
     expect(v.wp).toBeCloseTo(Math.sqrt(200), 13);
     expect(v.wa).toBeCloseTo(Math.sqrt(40 / 0.2), 13);
     const frf = v.frf;
-    expect(Object.keys(frf)).toEqual(['r', 'X1', 'X2']);
+    expect(Object.keys(frf)).toEqual(['r', 'X1', 'X2', 'P1', 'P2']);
     expect(frf.r.length).toBe(201);
     expect(frf.r[100]).toBe(1);
     // Tuned default (k2 = μ k1): the main mass is still at r = 1 and the absorber moves −F0/k2 = −k1/k2 · xst.

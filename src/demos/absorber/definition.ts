@@ -1,4 +1,5 @@
 /** `absorber`: the pure definition (parameters, model binding, outputs) of the tuned vibration absorber demo. */
+import { absorberPeaks, absorberPhaseLags } from '../../models/absorber-phase.ts';
 import { withEnergyRates } from '../../models/energy-rates.ts';
 import { ENERGY_CHANNELS, ENERGY_KEYS } from '../../core/energy-channels.ts';
 import { defineDemo } from '../../core/demo-model.ts';
@@ -40,7 +41,8 @@ export const absorber = defineDemo({
     { key: 'wp', label: 'Main system alone', symbol: 'ω_p', unit: 'rad/s' },
     { key: 'wa', label: 'Absorber alone', symbol: 'ω_a', unit: 'rad/s' },
     { key: 'w', label: 'Natural frequencies of the pair', symbol: 'ω', unit: 'rad/s' },
-    { key: 'frf', label: 'Steady amplitudes over F₀/k₁', symbol: 'X₁, X₂', unit: '', show: 'data' },
+    { key: 'frf', label: 'Steady amplitudes over F₀/k₁ and phase lags', symbol: 'X₁, X₂, P₁, P₂', unit: '', show: 'data' },
+    { key: 'peaks', label: 'Resonance peaks of |X₁|', symbol: 'r, X₁', unit: '', show: 'data' },
   ],
   presets: [
     {
@@ -70,7 +72,9 @@ export const absorber = defineDemo({
   derive(q) {
     const notes: string[] = [];
     const { wp, wa, w } = absorberFrequencies(q);
-    const frf = absorberFrf(q);
+    const frf = { ...absorberFrf(q), ...absorberPhaseLags(q) };
+    const peaks = absorberPeaks(q);
+    if (!peaks) notes.push('c2 = 0: the undamped peaks are infinite, so peaks is null.');
     if (q.c2 === 0) notes.push('c2 = 0: the FRF amplitudes are signed (negative = in antiphase with the force).');
     else notes.push('c2 > 0: the FRF amplitudes are magnitudes.');
     if (frf.X1.includes(null)) {
@@ -82,7 +86,7 @@ export const absorber = defineDemo({
     if (big) notes.push('The absorber is so light for its spring that ωa = √(k2/m2) and ω2 exceed the largest double (about 1.8e308 rad/s): not given.');
     if (tiny) notes.push('The lower natural frequency ω1 is below the smallest positive double (5e-324 rad/s) here: not given.');
     const wOut: (number | null)[] = [tiny ? null : w[0], big ? null : w[1]];
-    return { values: { wp, wa: big ? null : wa, w: wOut, frf }, notes };
+    return { values: { wp, wa: big ? null : wa, w: wOut, frf, peaks }, notes };
   },
   solve(q) {
     const { w } = absorberFrequencies(q);
