@@ -18,6 +18,7 @@ import { STEPS_PER_RUN, transport as transportBar } from '../ui/transport.ts';
 import { createClock } from './clock.ts';
 import type { AnyView } from './demo-view.ts';
 import { buildPlots } from './build-plots.ts';
+import { energyViews } from './energy-view.ts';
 import { buildPanels } from './build-panels.ts';
 import { urlWriter } from './url-sync.ts';
 import { installKeys } from './keys.ts';
@@ -78,7 +79,7 @@ export function mountDemo(view: AnyView): DemoHandle {
   };
   buildControls();
   const stage = createStage(need('scene'), view.scene.width, view.scene.height, view.scene.label);
-  const plots = buildPlots(need('plots'), view.plots);
+  const plots = [...buildPlots(need('plots'), view.plots), ...energyViews(need('plots'), model.channels)];
   const readoutsBox = need('readouts');
   let ro!: Readouts;
   const buildReadouts = (): void => { ro = readoutsView(model.derived, units); readoutsBox.replaceChildren(ro.el); };
