@@ -12,7 +12,7 @@ import type { DemoModel } from '../core/demo-model.ts';
 import { defaults, type NumberParam, type ParamDesc } from '../core/param.ts';
 import { checkRow } from '../../tests/support/spec-rows.ts';
 import { crossKeyLimits, namedOutputs, proseRows, specSection, tableRows, SPEC, type SpecRow } from '../../tests/support/spec-tables.ts';
-import { PENDING_ADDITIONS, PENDING_SECTIONS } from '../../tests/support/spec-pending.ts';
+import { PENDING_ADDITIONS, PENDING_ENERGY, PENDING_SECTIONS, STRAY_ADDITIONS } from '../../tests/support/spec-pending.ts';
 
 function rowsOf(model: DemoModel): SpecRow[] {
   const text = specSection(model.id);
@@ -96,9 +96,23 @@ function addedBlocks(): { section: string; text: string }[] {
   for (const m of SPEC.matchAll(/(?:^|\n)(?:- )?Added\b(?: —)?\s*([^\n]*(?:\n(?!\n|##|- |Added)[^\n]*)*)/g)) {
     const before = SPEC.slice(0, m.index);
     const heading = [...before.matchAll(/\n## ([a-z-]+)(?: — |\s)/g)].at(-1)?.[1] ?? '';
-    out.push({ section: heading === 'Command-line' || heading === '' ? 'cli' : heading, text: m[1] });
+    const stray = STRAY_ADDITIONS.find((s) => m[1].startsWith(s.starts))?.section;
+    out.push({ section: stray ?? (heading === 'Command-line' || heading === '' ? 'cli' : heading), text: m[1] });
   }
   return out;
+}
+
+/**
+ * The demos an Added block applies to, with the text whose names each must have: a demo section's block to its
+ * demo; the CLI section's energy block to every time demo but those it names as keeping their own ("Coupled
+ * pendulums keep …") and those still pending, each with the names before that sentence.
+ */
+function demosOfBlock(b: { section: string; text: string }): [string, string][] {
+  if (b.section !== 'cli') return [[b.section, b.text]];
+  const keep = /([A-Z][a-z]+(?:\s+[a-z]+)*)\s+keep\b/.exec(b.text);
+  const own = keep ? keep[1].toLowerCase().replace(/\s+/g, '-') : '';
+  const names = keep ? b.text.slice(0, keep.index) : b.text;
+  return demos.filter((d) => d.kind === 'time' && d.id !== own && !(d.id in PENDING_ENERGY)).map((d) => [d.id, names]);
 }
 
 describe('the spec as it grows', () => {
@@ -114,12 +128,21 @@ describe('the spec as it grows', () => {
     const blocks = addedBlocks();
     for (const p of PENDING_ADDITIONS) expect(blocks.some((b) => b.section === p.section && b.text.startsWith(p.starts)), `pending block "${p.starts}" is in the spec`).toBe(true);
     for (const b of blocks.filter((x) => !PENDING_ADDITIONS.some((p) => x.text.startsWith(p.starts)))) {
-      const model = must(demos.find((d) => d.id === b.section), `an unlisted Added block in ${b.section}: "${b.text.slice(0, 60)}…" — build it or list it in tests/support/spec-pending.ts`);
-      const p0 = defaults(model.params);
-      const d0 = model.derive(p0).values;
-      const known = new Set([...model.params.map((d) => d.key), ...(model.channelsFor?.(p0) ?? model.channels).map((c) => c.key), ...Object.keys(d0)]);
-      for (const v of Object.values(d0)) if (v && typeof v === 'object' && !Array.isArray(v)) for (const k of Object.keys(v)) known.add(k);
-      for (const n of [...b.text.matchAll(/`([A-Za-z][A-Za-z0-9]*)`/g)].map((x) => x[1])) expect(known.has(n), `${b.section}: added name ${n}`).toBe(true);
+      for (const [id, text] of demosOfBlock(b)) {
+        const model = must(demos.find((d) => d.id === id), `an unlisted Added block in ${id}: "${text.slice(0, 60)}…" — build it or list it in tests/support/spec-pending.ts`);
+        const p0 = defaults(model.params);
+        const d0 = model.derive(p0).values;
+        const known = new Set([...model.params.map((d) => d.key), ...(model.channelsFor?.(p0) ?? model.channels).map((c) => c.key), ...Object.keys(d0)]);
+        for (const v of Object.values(d0)) if (v && typeof v === 'object' && !Array.isArray(v)) for (const k of Object.keys(v)) known.add(k);
+        for (const n of [...text.matchAll(/`([A-Za-z][A-Za-z0-9]*)`/g)].map((x) => x[1])) expect(known.has(n), `${id}: added name ${n}`).toBe(true);
+      }
+    }
+  });
+
+  it('no demo listed as pending energy channels has them already', () => {
+    for (const id of Object.keys(PENDING_ENERGY)) {
+      const m = must(demos.find((d) => d.id === id), `pending ${id} is registered`);
+      expect(m.channels.some((c) => c.key === 'KE'), `${id} has KE: remove it from PENDING_ENERGY`).toBe(false);
     }
   });
 });

@@ -14,12 +14,22 @@ export const PENDING_SECTIONS: Readonly<Record<string, number>> = {
  * "Added", with the issue that builds them.
  */
 export const PENDING_ADDITIONS: readonly { section: string; starts: string; issue: number }[] = [
-  { section: 'cli', starts: 'energy channels', issue: 21 },
-  { section: 'base', starts: 'derived: `frf`', issue: 21 },
   { section: 'pendulum', starts: 'damped and driven', issue: 21 },
   { section: 'two-dof', starts: 'harmonic force', issue: 21 },
   { section: 'two-dof', starts: 'channels: `eta1`', issue: 21 },
   { section: 'three-dof', starts: 'the harmonic force', issue: 21 },
-  { section: 'coupled-pendulums', starts: 'derived: `frf` also has `P1`', issue: 21 },
-  { section: 'quarter-car', starts: 'derived: `frf` also has `A`', issue: 21 },
+];
+
+/** Time demos that do not have the CLI section's Added energy channels yet, with the issue that adds them. */
+export const PENDING_ENERGY: Readonly<Record<string, number>> = {
+  pendulum: 21, 'two-dof': 21, 'three-dof': 21, chain: 21,
+};
+
+/**
+ * Added blocks that stand outside their demo's section in the spec text, and the demo they belong to: the absorber's
+ * `P1`, `P2`, `peaks` block sits under "# Demos beyond the original set", before that part's first demo (its
+ * x1, x2, F and c2 are the absorber's).
+ */
+export const STRAY_ADDITIONS: readonly { starts: string; section: string }[] = [
+  { starts: 'derived: `frf` also has `P1`', section: 'absorber' },
 ];
