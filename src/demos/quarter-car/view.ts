@@ -1,7 +1,8 @@
 /**
  * `quarter-car`: the scene (road scrolling under the tire, tire spring, wheel, suspension, body), the time plots
  * (displacements with the road, body acceleration, tire deflection with the lift-off line, suspension travel),
- * the frequency response |Y/U|, |X/U| on log–log axes, and the comfort and road-holding panel.
+ * the frequency response |Y/U|, |X/U| on log–log axes and the comfort, rattle-space and road-holding trio
+ * (frf-trio.ts), the energy view (from the shell), and the comfort and road-holding panel.
  */
 import './style.css';
 import type { Derived } from '../../core/demo-model.ts';
@@ -16,6 +17,7 @@ import type { RoadView } from './road-drawing.ts';
 import { quarterCar } from './definition.ts';
 import { roadOf, type QuarterCarDemoParams, type QuarterCarDerived } from './params.ts';
 import { ridePanel } from './ride-panel.ts';
+import { frfTrio } from './frf-trio.ts';
 
 type P = QuarterCarDemoParams;
 type D = Derived<QuarterCarDerived>;
@@ -129,6 +131,7 @@ export const quarterCarView = defineView({
         return w1 === null ? [{ x: w2, label: 'ω₂' }] : [{ x: w1, label: 'ω₁' }, { x: w2, label: 'ω₂' }];
       },
     },
+    ...frfTrio,
   ],
   panels: [ridePanel],
 });
