@@ -12,6 +12,7 @@ import { absorberEnvelope } from '../../models/absorber-envelope.ts';
 import { absorberScene } from './scene.ts';
 import { absorber } from './definition.ts';
 import { tuningPanel } from './tuning-panel.ts';
+import { peakMarkers, phasePlot } from './phase-curves.ts';
 import { R_MAX, absorberCurves, amplitudeLabel, mainMassCurves, omegaMarker, yDomain } from './response-curves.ts';
 import { tuningOf, type AbsorberDemoParams, type AbsorberDerived } from './view-params.ts';
 
@@ -62,8 +63,8 @@ export const absorberView = defineView({
       yLabel: amplitudeLabel('₁'),
       yDomain: (p) => yDomain(p, 'X1'),
       curves: mainMassCurves,
-      markers: (q): Marker[] => {
-        const m = omegaMarker(q, 'X1');
+      markers: (q, d): Marker[] => {
+        const m = [...omegaMarker(q, 'X1'), ...peakMarkers(d)];
         if (q.c2 > 0) {
           const { P, Q } = fixedPoints(q.mu, tuningOf(q).f);
           m.push({ x: P.r, y: P.height, label: 'P' }, { x: Q.r, y: Q.height, label: 'Q' });
@@ -81,6 +82,7 @@ export const absorberView = defineView({
       markers: (p) => omegaMarker(p, 'X2'),
       guides,
     },
+    phasePlot(R_MAX, guides),
   ],
   panels: [tuningPanel],
 });
