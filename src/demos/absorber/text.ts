@@ -42,7 +42,13 @@ export const absorberText: DemoText = {
   flat at them: the smallest largest amplitude over all frequencies. For $\mu = 0.2$ that is $f = 0.833$,
   $\zeta = 0.208$ and peaks of 3.32 static deflections. The Tuning panel computes it for any $\mu$, $m_1$, $k_1$.</p>
   <p>The curves are computed by an adaptive Dormand–Prince 5(4) integrator at a relative tolerance of
-  $10^{-10}$ and checked against the exact solution; the amplitudes come from the complex steady-state solution.</p>`,
+  $10^{-10}$ and checked against the exact solution; the amplitudes come from the complex steady-state solution.</p>
+  <p>The phase plot gives the lags of $x_1$ and $x_2$ behind the force, followed continuously from 0 at $\Omega = 0$ (in
+  degrees when the display settings ask for them): each resonance adds half a turn, and the main mass's antiresonance
+  at $\omega_a$ takes half a turn back. With a damper the peaks of $|X_1|$ are marked with their height and $r$; Den
+  Hartog's optimum makes the two equal.</p>
+  <p>Energy: the energy plot and bars follow both masses' kinetic energy, both springs' energy, the energy the damper
+  dissipates and the force's work on the main mass, $E_{in} = \int F\,\dot x_1\,dt$.</p>`,
   differences: [
     'The original\'s absorber-stiffness slider ran from 1 to 26 N/m, but the tuned value $k_2 = \\mu k_1$ was never below 40 N/m for its main system, so its absorber could never be tuned and never showed what an absorber does. Here $k_2$ goes up to 1000 N/m; the Tuned preset sets $k_2 = \\mu k_1$, the Untuned one keeps $k_2 = 1$ N/m from the original\'s range.',
     'The original\'s "response" curve held $\\Omega/\\omega_p$ fixed and swept $\\Omega/\\omega_a$: it varied the absorber\'s tuning at one forcing frequency, so it was not a frequency response. Here the curves are the steady amplitudes of both masses against $\\Omega/\\omega_p$ for the absorber you set, with the current $\\Omega$ marked.',

@@ -49,7 +49,9 @@ export const duffingText: DemoText = {
   checked against a high-precision reference; the harmonic-balance roots are bracketed between the cubic's turning
   points and found to full precision. Harmonic balance itself is an approximation (one harmonic), exact only for
   $k_3 = 0$: the simulated amplitudes differ from it a little at large $|k_3|A^2/k$. The drawing exaggerates the
-  displacement; the scale bar gives the true size.</p>`,
+  displacement; the scale bar gives the true size.</p>
+  <p>Energy: the energy plot and bars follow $\tfrac12 m\dot x^2$, the cubic spring's $PE = \tfrac12 k x^2 + \tfrac14 k_3 x^4$,
+  the dashpot's $E_{diss}$ and the force's work $E_{in} = \int F\,\dot x\,dt$.</p>`,
   differences: [
     'Not in the original 2012 set: added here to show what no linear demo can, an amplitude-dependent resonance whose curve leans over, with its unstable branch, the jumps and hysteresis of a slow sweep up and down, the softening barrier, and a Poincaré section.',
   ],

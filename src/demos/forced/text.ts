@@ -47,7 +47,10 @@ export const forcedText: DemoText = {
   to ∞: for light damping nearly a circle of diameter $1/(2\zeta)$, whose lowest point is $r = 1$.</p>
   <p>The curves are computed by an adaptive Dormand–Prince 5(4) integrator at a relative tolerance of $10^{-10}$
   and checked against the exact solution (steady state plus the free response). The drawing exaggerates the
-  displacement so that small motions are visible; the scale bar gives the true size.</p>`,
+  displacement so that small motions are visible; the scale bar gives the true size.</p>
+  <p>Energy: the energy plot and bars follow $\tfrac12 m\dot x^2$, $\tfrac12 k x^2$, the dashpot's
+  $E_{diss} = \int c\,\dot x^2\,dt$ and the force's work $E_{in} = \int F\,\dot x\,dt$. In steady state the force puts in,
+  per cycle, exactly what the dashpot dissipates; undamped at resonance the work only grows.</p>`,
   differences: [
     'Not in the original 2012 set: it adds the harmonically forced oscillator, with its resonance, magnification and phase curves, the half-power bandwidth, the Nyquist plot of the receptance, the rotating unbalance and the force reaching the floor.',
   ],

@@ -27,7 +27,10 @@ export const freeText: DemoText = {
   overshoots by less than, say, 1 % of $x_0$ and gets inside that band sooner than the critically damped one.</p>
   <p>The curves are computed by an adaptive Dormand–Prince 5(4) integrator at a relative tolerance of $10^{-10}$ and
   checked against the closed-form solution in every regime. The drawing exaggerates the displacement so that small
-  motions are visible; the scale bar gives the true size.</p>`,
+  motions are visible; the scale bar gives the true size.</p>
+  <p>Energy: the energy plot and bars follow the kinetic energy $\tfrac12 m v^2$, the spring's $\tfrac12 k x^2$ and the
+  energy the dashpot has turned into heat, $E_{diss} = \int c\,v^2\,dt$ (integrated with the motion, not summed from
+  samples). Nothing pushes the block, so $E_{in} = 0$ and $KE + PE + E_{diss}$ stays at its starting value.</p>`,
   differences: [
     'The original\'s damping coefficient was $1.5\\times$ its slider value times $2\\sqrt{km}$, so its "% of critical damping" was off by a factor 1.5 everywhere (the end of its slider was 150 % of critical). Here $\\zeta$ is exactly $c/(2\\sqrt{km})$.',
     'The original opened with $x_0 = v_0 = 0$, so nothing moved. Here the block starts displaced and moves at once.',

@@ -39,7 +39,10 @@ export const frictionText: DemoText = {
   $10^{-10}$, and the instant the velocity reaches zero is located as an event on its dense output, never stepped
   over; the solution is checked against the exact piecewise solution. After the block sticks, the curves stay at
   $x_{stop}$ to $t_{end}$. The drawing exaggerates the displacement so that small motions are visible; the scale
-  bar gives the true size.</p>`,
+  bar gives the true size.</p>
+  <p>Energy: the energy plot and bars follow $\tfrac12 m\dot x^2$, $\tfrac12 k x^2$ and the energy dissipated by friction
+  and dashpot together, $E_{diss} = \int (c\,\dot x^2 - F_f\,\dot x)\,dt$; nothing does work on the block ($E_{in} = 0$).
+  The spring energy left when it sticks, $\tfrac12 k x_{stop}^2$, is never dissipated.</p>`,
   differences: [
     'Not in the original 2012 set: it adds dry (Coulomb) friction, its linear decay by $4x_f$ per cycle, the stick band $\\pm x_f$ and the equivalent viscous damping for comparison.',
   ],

@@ -39,7 +39,10 @@ export const pulseText: DemoText = {
   <p>$u(t)$ is integrated (adaptive Dormand–Prince 5(4), relative tolerance $10^{-10}$) and checked against the
   exact piecewise solution. $u_{\max}$ and the spectrum come from that exact solution by a certified search over
   all $t \ge 0$, not from the plotted samples. The drawing exaggerates the displacement; the scale bar gives the
-  true size, and the arrow's length follows $F(t)$.</p>`,
+  true size, and the arrow's length follows $F(t)$.</p>
+  <p>Energy: the energy plot and bars follow $\tfrac12 m\dot x^2$, $\tfrac12 k x^2$, the energy the dashpot dissipates
+  and the work the load does, $E_{in} = \int F\,\dot x\,dt$: while the load acts it feeds the spring and the block;
+  after it, the block keeps what it was given (undamped) or loses it to the dashpot.</p>`,
   differences: [
     'The original had one page per load shape. Here one page switches between six shapes (also by link, e.g. <code>pulse.html?shape=ramp</code>), and the shock spectrum shows every pulse duration at once.',
     'The original\'s "triangular" page computed $F = F_0(1 - t/t_d)$, a load that jumps to its peak and decays (with $F_0 = t_d$), while its text and figure showed a symmetric triangle. Here both exist: <em>Triangular pulse</em> rises to $F_0$ at $t_d/2$ and falls back to 0 at $t_d$; <em>Decaying ramp</em> is what the original computed.',

@@ -49,7 +49,14 @@ export const quarterCarText: DemoText = {
   Dynamics</cite> (SAE 1992, ch. 5), gives as typical; the page computes $\omega_1$ and $\omega_2$ for them as a sedan
   at 1.1 Hz body and 11.8 Hz wheel hop with 30 % damping, a sports car at 1.6 Hz and 13.0 Hz with 40 %.</p>
   <p>The curves are computed by an adaptive Dormand–Prince 5(4) integrator at a relative tolerance of
-  $10^{-10}$, checked against the exact steady-state and transient solutions.</p>`,
+  $10^{-10}$, checked against the exact steady-state and transient solutions.</p>
+  <p>Frequency-response trio: per unit road amplitude, the body acceleration $\Omega^2|Y/U|$ (ride comfort), the
+  suspension travel $|Y - X|/|U|$ (the rattle space the suspension needs) and the tire deflection $|X - U|/|U|$ (road
+  holding: the tire's grip varies with it), against the road frequency (in Hz when the display settings ask for
+  hertz). On a sine road the road's $\Omega$ is marked; drag the marker to change it. A softer spring lowers the
+  acceleration between the two modes but needs more travel; the damper trades the body peak against the wheel-hop peak.</p>
+  <p>Energy: the energy plot and bars follow the kinetic energy of body and wheel, the two springs' energy, the energy
+  the damper dissipates and the work the road does through the tire, $E_{in} = -\int k_t (x - u)\,\dot u\,dt$.</p>`,
   differences: [
     'In the original only the road frequency $\\Omega$ could be changed. Here every mass, stiffness and the damping can be set, and there are four roads (sine, bump, kerb and random ISO 8608) with their amplitude, speed, length, class and seed.',
     'The original\'s road amplitude was fixed at 1 m, which, for its car, would lift a real wheel off the road at most frequencies above about 3 rad/s. Here $Z$ is a parameter (5 cm by default), and the page says when and where the tire would leave the road.',
