@@ -130,7 +130,8 @@ test('with damping: the undamped and locked curves, Den Hartog\'s P and Q, and t
   await expect(page.locator('[data-plot="frf1"] path.series')).toHaveCount(3);
   await expect(page.locator('[data-plot="frf2"] path.series')).toHaveCount(2);
   const m = await markers(page, 'frf1');
-  expect(m.map((x) => x.label)).toEqual(['', 'P', 'Q']);
+  // The spec's peaks follow P and Q: at the optimum two of them, each about √(1 + 2/μ) = √11 = 3.317 high.
+  expect(m.map((x) => x.label)).toEqual(['', 'P', 'Q', 'peak 3.32 at r = 0.771', 'peak 3.33 at r = 1.06']);
   // At the optimum P and Q are equally high.
   expect(m[1].cy).toBeCloseTo(m[2].cy, 0);
   expect(m[1].cx).toBeLessThan(m[2].cx);

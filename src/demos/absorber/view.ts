@@ -64,12 +64,12 @@ export const absorberView = defineView({
       yDomain: (p) => yDomain(p, 'X1'),
       curves: mainMassCurves,
       markers: (q, d): Marker[] => {
-        const m = [...omegaMarker(q, 'X1'), ...peakMarkers(d)];
+        const m = omegaMarker(q, 'X1');
         if (q.c2 > 0) {
           const { P, Q } = fixedPoints(q.mu, tuningOf(q).f);
           m.push({ x: P.r, y: P.height, label: 'P' }, { x: Q.r, y: Q.height, label: 'Q' });
         }
-        return m;
+        return [...m, ...peakMarkers(d)];
       },
       guides,
     },
