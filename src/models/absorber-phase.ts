@@ -57,10 +57,13 @@ export function absorberPeaks(p: AbsorberParams, grid: readonly number[] = absor
   const v = grid.map((r) => x1(p, r));
   const out = { r: [] as number[], X1: [] as number[] };
   for (let i = 1; i + 1 < grid.length; i++) {
-    if (!(v[i] > v[i - 1] && v[i] >= v[i + 1])) continue;
+    if (!(v[i] > v[i - 1] && v[i] >= v[i + 1]) || !Number.isFinite(v[i])) continue;
     const r = goldenMax((s) => x1(p, s), grid[i - 1], grid[i + 1]);
+    const h = x1(p, r);
+    // Beyond the doubles (a damper of 1e-9 N·s/m on a 1e-13 kg absorber) a peak's height overflows: not listed.
+    if (!Number.isFinite(h)) continue;
     out.r.push(r);
-    out.X1.push(x1(p, r));
+    out.X1.push(h);
   }
   return out;
 }

@@ -51,7 +51,8 @@ export const base = defineDemo({
       notes.push('TR = √(1 + (2ζr)²)/√((1 − r²)² + (2ζr)²) is larger than the largest double (about 1.8e308) so close to undamped resonance: it is not given.');
     }
     const frf = baseFrf(p.zeta);
-    // Undamped, the frf point at r = 1 is null (no steady state there), as TR and the phase are at r = 1.
+    // Undamped, the frf point at r = 1 is null (no steady state there); at r = 1 itself the note above says so.
+    if (p.zeta === 0 && !isUndampedResonance(p.r, p.zeta)) notes.push('ζ = 0: the frf has no steady state at r = 1, so that point is null.');
     return { values: { wn, Omega: p.r * wn, TR, phase: ph, frf }, notes };
   },
   solve(p) {

@@ -30,7 +30,7 @@ describe('friction definition against L_friction.json', () => {
     const d = friction.derive(p);
     const traj = friction.solve(p);
     expect(traj.truncated).toBe(false);
-    expect(traj.channels).toEqual(['x', 'v', 'Ff']);
+    expect(traj.channels).toEqual(['x', 'v', 'Ff', 'KE', 'PE', 'Ediss', 'Ein']);
     for (const ch of ['x', 'v', 'Ff'] as const) {
       const r = c.values[ch];
       const peak = Math.max(...r.map(Math.abs), 1e-12);

@@ -75,7 +75,7 @@ describe('pulse definition: parameters and odd inputs', () => {
     expect(byKey.shape).toMatchObject({ kind: 'word', default: 'rectangular', words: [...PULSE_SHAPES] });
     expect(byKey.zeta).toMatchObject({ slider: [0, 1], default: 0, min: { value: 0 }, max: { value: 100 } });
     expect(byKey.td).toMatchObject({ slider: [0.05, 10], default: 2, min: { value: 0, open: true }, max: { value: 1000 } });
-    expect(pulse.channels.map((c) => c.key)).toEqual(['F', 'x', 'u']);
+    expect(pulse.channels.map((c) => c.key)).toEqual(['F', 'x', 'u', 'KE', 'PE', 'Ediss', 'Ein']);
   });
 
   it('td beyond tEnd, ζ = 0 and ζ = 1 exactly, large ζ: finite output, sensible notes', () => {
