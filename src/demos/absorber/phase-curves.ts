@@ -24,7 +24,7 @@ function lagsAt(p: P, r: number): [number | null, number | null] {
 
 export function phasePlot(rMax: number, guides: CurvePlotSpec<P, AbsorberDerived>['guides']): CurvePlotSpec<P, AbsorberDerived> {
   return {
-    kind: 'curve', id: 'phase', title: 'Phase lag behind the force', x: { label: 'Ω/ωp', unit: '' }, y: { label: 'lag', unit: 'rad' },
+    kind: 'curve', id: 'phase', title: 'Phase lags', x: { label: 'Ω/ωp', unit: '' }, y: { label: 'lag', unit: 'rad' },
     xDomain: () => [0, rMax],
     curves: (_p, d: D): Curve[] => [
       { x: d.values.frf.r, y: nan(d.values.frf.P1), label: 'main x₁' },

@@ -12,7 +12,7 @@ export const baseText: DemoText = {
     String.raw`z = Z\cos\Omega t,\qquad r = \Omega/\omega_n`,
     String.raw`\mathrm{TR} = \frac{X}{Z} = \sqrt{\frac{1 + (2\zeta r)^2}{(1 - r^2)^2 + (2\zeta r)^2}}`,
     String.raw`\tan\varphi = \frac{2\zeta r^3}{1 - r^2 + (2\zeta r)^2}`,
-    String.raw`\left|\frac{W}{Z}\right| = \frac{r^2}{\sqrt{(1 - r^2)^2 + (2\zeta r)^2}},\qquad w = x - z`,
+    String.raw`\left|\frac{W}{Z}\right| = \frac{r^2}{\sqrt{(1 - r^2)^2 + (2\zeta r)^2}}`,
   ],
   about: String.raw`<p>The wall, here the <em>base</em>, is shaken with $z = Z\cos\Omega t$, and the spring and dashpot pass
   the motion on to the block: a machine on a vibrating floor, an instrument in a vehicle, a building on moving

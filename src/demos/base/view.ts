@@ -81,7 +81,7 @@ export const baseView = defineView({
       yDomain: () => [0, Math.PI],
     },
     {
-      kind: 'curve', id: 'wrel', title: 'Relative motion |W/Z| (seismometer, accelerometer)',
+      kind: 'curve', id: 'wrel', title: 'Relative motion |W/Z|',
       x: R_AXIS, y: { label: '|W/Z|', unit: '', scale: 'log' },
       curves: (p) => relativeCurves(rRange(p.r)[1], p.zeta),
       markers: (p) => {

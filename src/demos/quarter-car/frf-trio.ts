@@ -44,7 +44,7 @@ function trioPlot(id: string, title: string, key: 'A' | 'S' | 'T', yLabel: strin
 }
 
 export const frfTrio = [
-  trioPlot('frf-acc', 'Body acceleration per unit road (comfort)', 'A', 'Ω²|Y/U|', '1/s²'),
-  trioPlot('frf-travel', 'Suspension travel per unit road (rattle space)', 'S', '|Y − X|/|U|', ''),
-  trioPlot('frf-tire', 'Tire deflection per unit road (road holding)', 'T', '|X − U|/|U|', ''),
+  trioPlot('frf-acc', 'Body acceleration / road', 'A', 'Ω²|Y/U|', '1/s²'),
+  trioPlot('frf-travel', 'Suspension travel / road', 'S', '|Y − X|/|U|', ''),
+  trioPlot('frf-tire', 'Tire deflection / road', 'T', '|X − U|/|U|', ''),
 ];
