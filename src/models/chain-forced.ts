@@ -4,7 +4,7 @@
  * with the energy it dissipates and the work the force does as two quadratures riding along:
  *   Ėdiss = Σ c_i (v_i − v_{i−1})²  (v_0 ≡ 0, the wall),   Ėin = F0 cos(Ω t) v_j,
  * so that KE + PE + Ediss − Ein keeps its t = 0 value (chainEnergy: KE = ½ Σ m v², PE = ½ Σ k (x_i − x_{i−1})²).
- * State y = [x1 … xn, v1 … vn, Ediss, Ein]; the last two stay out of the step control (errorComponents = 2n).
+ * State y = [x1 … xn, v1 … vn, Ediss, Ein]; the last two stay out of the step control (errorDimension = 2n).
  * Modal coordinates of the undamped mass-normalized modes Φ (Φᵀ M Φ = I): x = Φ η, so η = Φᵀ M x (m·√kg).
  */
 import type { Rhs } from '../solvers/ode-types.ts';

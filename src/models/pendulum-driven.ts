@@ -9,7 +9,7 @@
  *   KE = ½ L² θ̇²,  PE = g L (1 − cos θ) = 2 g L sin²(θ/2),
  *   Ediss = ∫ 2ζ ωs L² θ̇² dt (the damping's work),  Ein = ∫ L² drive cos(Ω t) θ̇ dt (the drive's work),
  * so that d(KE + PE)/dt = L² θ̇ (θ̈ + (g/L) sin θ) = −Ėdiss + Ėin: KE + PE + Ediss − Ein keeps its t = 0 value.
- * State y = [θ, θ̇, Ediss, Ein]; the last two are quadratures outside the step control (errorComponents = 2).
+ * State y = [θ, θ̇, Ediss, Ein]; the last two are quadratures outside the step control (errorDimension = 2).
  */
 import type { Rhs } from '../solvers/ode-types.ts';
 import { forcedClosedFormOf } from './harmonic-force-closed-form.ts';

@@ -18,6 +18,7 @@ import { STEPS_PER_RUN, transport as transportBar } from '../ui/transport.ts';
 import { createClock } from './clock.ts';
 import type { AnyView } from './demo-view.ts';
 import { buildPlots } from './build-plots.ts';
+import { energyViews } from './energy-view.ts';
 import { buildPanels } from './build-panels.ts';
 import { urlWriter } from './url-sync.ts';
 import { installKeys } from './keys.ts';
@@ -84,7 +85,7 @@ export function mountDemo(view: AnyView): DemoHandle {
   };
   buildControls();
   const stage = createStage(need('scene'), view.scene.width, view.scene.height, view.scene.label);
-  const plots = buildPlots(need('plots'), view.plots);
+  const plots = [...buildPlots(need('plots'), view.plots), ...energyViews(need('plots'), model.channels)];
   // Kept runs: solved once here, redrawn with the plots, carried in the URL (`keep`).
   const keptBar = h('div', { class: 'kept-bar', role: 'group', 'aria-label': 'Kept runs' });
   need('plots').before(keptBar);

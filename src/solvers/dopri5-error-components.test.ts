@@ -1,4 +1,4 @@
-// `errorComponents`: quadratures riding along with a solve leave its steps and its controlled components
+// `errorDimension`: quadratures riding along with a solve leave its steps and its controlled components
 // exactly as they were, and are themselves integrated to the accuracy of the steps.
 import { describe, it, expect } from 'vitest';
 import { dopri5 } from './dopri5.ts';
@@ -14,10 +14,10 @@ const exact = (t: number): [number, number] => {
   return [e * (c + (a / wd) * s), -e * (w * w / wd) * s];
 };
 
-describe('dopri5 errorComponents', () => {
+describe('dopri5 errorDimension', () => {
   const tEnd = 20;
   const plain = dopri5(motion, 0, [1, 0], tEnd, { atol: [1e-12, 1e-12] });
-  const riding = dopri5(withQuadrature, 0, [1, 0, 0], tEnd, { atol: [1e-12, 1e-12, 1e-12], errorComponents: 2 });
+  const riding = dopri5(withQuadrature, 0, [1, 0, 0], tEnd, { atol: [1e-12, 1e-12, 1e-12], errorDimension: 2 });
 
   it('takes exactly the steps of the solve without the extra component', () => {
     expect(riding.stats.steps).toBe(plain.stats.steps);
@@ -38,14 +38,14 @@ describe('dopri5 errorComponents', () => {
     }
   });
 
-  it('controls every component when errorComponents is left out (it changes the steps there)', () => {
+  it('controls every component when errorDimension is left out (it changes the steps there)', () => {
     const all = dopri5(withQuadrature, 0, [1, 0, 0], tEnd, { atol: 1e-12 });
     expect(all.stats.steps + all.stats.rejected).not.toBe(plain.stats.steps + plain.stats.rejected);
   });
 
   it('refuses a count outside [1, n]', () => {
-    for (const errorComponents of [0, 4, 1.5, NaN]) {
-      expect(() => dopri5(withQuadrature, 0, [1, 0, 0], 1, { errorComponents })).toThrow(RangeError);
+    for (const errorDimension of [0, 4, 1.5, NaN]) {
+      expect(() => dopri5(withQuadrature, 0, [1, 0, 0], 1, { errorDimension })).toThrow(RangeError);
     }
   });
 });

@@ -30,12 +30,12 @@ export interface OdeOptions {
   /** Stop at the first zero crossing of a function of the state (see OdeEvent). */
   event?: OdeEvent;
   /**
-   * How many leading components the step control sees (default: all). The rest ride along on the same steps
-   * without entering the error norm or the initial-step choice — quadratures such as the energy a dashpot has
-   * dissipated, which depend on the state but never feed back — so adding them leaves the steps, and every
-   * number of the controlled components, exactly as they were. They are still checked for being finite.
+   * Only the first `errorDimension` components (default: all) enter the error norm and the initial step, so
+   * components appended after them — quadratures such as the energy a dashpot has dissipated, whose rates
+   * depend on the state but feed nothing back — ride along on the steps the first components choose. The first
+   * components' numbers are then exactly those of a solve without the appended ones. An integer in [1, n].
    */
-  errorComponents?: number;
+  errorDimension?: number;
 }
 
 /**

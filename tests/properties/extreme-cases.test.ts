@@ -69,7 +69,10 @@ describe('extreme valid values: right or plainly absent (issue 16)', () => {
     expect(json.series.x.every((v) => typeof v === 'number')).toBe(true);
     out = '';
     runSim(['forced', 'k=5e-324', 'F0=1e-6', 'tEnd=1e-12', '--dt=5e-13', '--format=csv'], { out: (s) => { out += s; }, err: () => undefined });
-    expect(out.trim().split(/\r?\n/).slice(1).map((row) => row.split(',').at(-1))).toEqual(['', '', '']);
+    const rows = out.trim().split(/\r?\n/).map((row) => row.split(','));
+    const col = rows[0].indexOf('xs [m]');
+    expect(col).toBeGreaterThan(0);
+    expect(rows.slice(1).map((row) => row[col])).toEqual(['', '', '']);
     // On the undamped resonance xs grows as F̂ t/(2 m ωn): absent only once that is beyond the doubles by tEnd.
     const res = { ...defaults(model.params), excitation: 'force', zeta: 0, r: 1 };
     expect(model.solve!(applyLimits(model, res, 'lenient').params).absent).toBeUndefined();

@@ -85,7 +85,7 @@ export const pendulum = defineDemo({
         y0: [p.theta0, p.omega0, 0, 0],
         tEnd: p.tEnd,
         scale: [thetaScale || 1, omegaScale || r.w0, 1, 1],
-        errorComponents: 2,
+        errorDimension: 2,
         shortestPeriod: Math.min(...periods),
       },
       ['theta', 'thetaLinear', 'omega', 'KE', 'PE', 'Ediss', 'Ein'],

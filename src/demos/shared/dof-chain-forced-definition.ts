@@ -79,7 +79,7 @@ export function solveForcedChain(s: ForcedSolveInput): Trajectory {
       y0,
       tEnd: q.tEnd,
       scale: [...chainStateScale(q, y0, extra), 1, 1],
-      errorComponents: 2 * n,
+      errorDimension: 2 * n,
       shortestPeriod: Number.isFinite(shortest) ? shortest : undefined,
     },
     s.keys,
