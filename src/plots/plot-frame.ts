@@ -61,8 +61,25 @@ export function createPlotFrame(container: HTMLElement, title: string, xAxis: Ax
   const legendG = svgEl('g', { class: 'legend' }, svg);
   const footG = svgEl('g', { class: 'legend plot-footer' }, svg);
   let observedWidth = 0;
+  // The left margin grows to fit the widest y tick label and the rotated axis label beside it (theme fonts differ).
+  let left = M.left, tickWidth = 0, labelFont = 12;
   let keys = { size: '', x: '', y: '', text: '' };
   new ResizeObserver((entries) => { for (const e of entries) observedWidth = e.contentRect.width; }).observe(root);
+  /** The y axis at the current margin; measures its widest label (a layout read, only when its domain changed). */
+  const drawYAxis = (width: number): void => {
+    const yTicks = drawAxis(gy, frame.y, 'left', 5, yAxis.scale === 'log' ? '~g' : undefined, width - left - M.right);
+    if (yAxis.scale === 'log') thinLogLabels(yTicks, frame.y);
+    compactLongLabels(yTicks);
+    gy.setAttribute('transform', `translate(${left} 0)`);
+    tickWidth = 0;
+    for (const { text } of yTicks) {
+      if (!text.textContent) continue;
+      const w = typeof text.getComputedTextLength === 'function' && text.isConnected ? text.getComputedTextLength() : text.textContent.length * 6;
+      tickWidth = Math.max(tickWidth, Number.isFinite(w) ? w : 0);
+    }
+    const f = typeof getComputedStyle === 'function' ? parseFloat(getComputedStyle(yl).fontSize) : NaN;
+    labelFont = Number.isFinite(f) && f > 0 ? f : 12;
+  };
   const frame: PlotFrame = {
     root, svg, marks, overlay,
     x: xAxis.scale === 'log' ? scaleLog() : scaleLinear(),
@@ -74,39 +91,43 @@ export function createPlotFrame(container: HTMLElement, title: string, xAxis: Ax
       if (!observedWidth) observedWidth = root.clientWidth;
       const width = Math.max(240, Math.floor(observedWidth || 480));
       frame.width = width;
-      frame.x.domain(tickable(xDomain, xAxis.scale === 'log')).range([M.left, width - M.right]);
       frame.y.domain(tickable(yDomain, yAxis.scale === 'log')).range([height - M.bottom, M.top]);
       if (yAxis.scale !== 'log') frame.y.nice(5);
+      const kyFirst = `${width}|${frame.y.domain().join()}`;
+      if (kyFirst !== keys.y) {
+        drawYAxis(width);
+        const need = Math.ceil(14 + tickWidth + 1.15 * labelFont);
+        if (Math.max(M.left, need) !== left) { left = Math.max(M.left, need); drawYAxis(width); }
+      }
+      frame.x.domain(tickable(xDomain, xAxis.scale === 'log')).range([left, width - M.right]);
       // Each part is redrawn only when what it shows changed: an axis when its scale's final domain (or the width)
       // did — a y extent that moves inside the same nice domain keeps its axis —, labels and legend when theirs did.
-      const size = `${width}|${footer.length}`, kx = `${width}|${frame.x.domain().join()}`, ky = `${width}|${frame.y.domain().join()}`;
-      const kText = `${width}|${[...legend, ...footer].map((l) => l.label).join()}|${units.x ?? ''}|${units.y ?? ''}|${units.yLabel ?? ''}`;
+      const size = `${width}|${footer.length}|${left}`, kx = `${width}|${left}|${frame.x.domain().join()}`, ky = kyFirst;
+      const kText = `${width}|${left}|${tickWidth}|${[...legend, ...footer].map((l) => l.label).join()}|${units.x ?? ''}|${units.y ?? ''}|${units.yLabel ?? ''}`;
       if (size !== keys.size) {
         const total = height + footer.length * ROW;
         setAttrs(svg, { viewBox: `0 0 ${width} ${total}`, width, height: total });
-        setAttrs(clipRect, { x: M.left, y: M.top - 2, width: width - M.left - M.right, height: height - M.top - M.bottom + 4 });
+        setAttrs(clipRect, { x: left, y: M.top - 2, width: width - left - M.right, height: height - M.top - M.bottom + 4 });
         gx.setAttribute('transform', `translate(0 ${height - M.bottom})`);
-        gy.setAttribute('transform', `translate(${M.left} 0)`);
+        gy.setAttribute('transform', `translate(${left} 0)`);
+        titleEl.setAttribute('x', String(left));
       }
       if (kx !== keys.x) {
-        const ticksX = Math.max(2, Math.floor((width - M.left - M.right) / 80));
+        const ticksX = Math.max(2, Math.floor((width - left - M.right) / 80));
         drawAxis(gx, frame.x, 'bottom', ticksX, xAxis.scale === 'log' ? '~g' : undefined, height - M.bottom - M.top);
       }
-      if (ky !== keys.y) {
-        const yTicks = drawAxis(gy, frame.y, 'left', 5, yAxis.scale === 'log' ? '~g' : undefined, width - M.left - M.right);
-        if (yAxis.scale === 'log') thinLogLabels(yTicks, frame.y);
-      }
       if (kText !== keys.text) {
-        setAttrs(xl, { x: (M.left + width - M.right) / 2, y: height - 6 });
+        setAttrs(xl, { x: (left + width - M.right) / 2, y: height - 6 });
         xl.textContent = axisText({ ...xAxis, unit: units.x ?? xAxis.unit });
-        setAttrs(yl, { transform: `translate(14 ${(M.top + height - M.bottom) / 2}) rotate(-90)` });
+        const cx = Math.min(left - 48, left - 12 - tickWidth - 0.25 * labelFont);
+        setAttrs(yl, { transform: `translate(${cx} ${(M.top + height - M.bottom) / 2}) rotate(-90)` });
         yl.textContent = axisText({ ...yAxis, label: units.yLabel ?? yAxis.label, unit: units.y ?? yAxis.unit });
         drawLegend(legendG, legend, width - M.right);
         footG.replaceChildren();
         footer.forEach((it, i) => {
           const y = height + 4 + i * ROW;
-          svgEl('line', { x1: M.left, x2: M.left + 22, y1: y, y2: y, stroke: it.style.color, 'stroke-dasharray': it.style.dash, 'stroke-width': 2.5 }, footG);
-          svgEl('text', { class: 'legend-label', x: M.left + 28, y: y + 4 }, footG).textContent = it.label;
+          svgEl('line', { x1: left, x2: left + 22, y1: y, y2: y, stroke: it.style.color, 'stroke-dasharray': it.style.dash, 'stroke-width': 2.5 }, footG);
+          svgEl('text', { class: 'legend-label', x: left + 28, y: y + 4 }, footG).textContent = it.label;
         });
       }
       keys = { size, x: kx, y: ky, text: kText };
@@ -168,4 +189,22 @@ export function extent(values: Iterable<number>, pad = 0.08, log = false): [numb
   }
   const p = (hi - lo) * pad;
   return [lo - p, hi + p];
+}
+
+const SUP: Record<string, string> = { '-': '⁻', '0': '⁰', '1': '¹', '2': '²', '3': '³', '4': '⁴', '5': '⁵', '6': '⁶', '7': '⁷', '8': '⁸', '9': '⁹' };
+
+/**
+ * y tick labels longer than six characters ("100,000", "0.000001") reach the rotated axis label in the 62 px
+ * margin: then every label of the axis is written as m×10ⁿ (0 stays 0), short enough at any theme's font.
+ */
+function compactLongLabels(ticks: readonly { value: number; text: SVGTextElement }[]): void {
+  if (!ticks.some((t) => (t.text.textContent ?? '').length > 6)) return;
+  for (const { value, text } of ticks) {
+    if (!text.textContent) continue;
+    if (value === 0) { text.textContent = '0'; continue; }
+    const [m, e] = value.toExponential(3).split('e');
+    const mant = m.replace(/\.?0+$/, '').replace('-', '−');
+    const exp = String(Number(e)).replace(/[-0-9]/g, (c) => SUP[c]);
+    text.textContent = mant === '1' ? `10${exp}` : mant === '−1' ? `−10${exp}` : `${mant}×10${exp}`;
+  }
 }

@@ -23,13 +23,13 @@ function omegaRange<I extends number>(p: ChainDemoParams<I>, masses: readonly I[
 
 export function frfPlot<I extends number>(masses: readonly I[]): CurvePlotSpec<ChainDemoParams<I>, ChainDerived> {
   return {
-    kind: 'curve', id: 'frf', title: 'Frequency response |Xᵢ/F₀|',
+    kind: 'curve', id: 'frf', title: 'Receptance',
     x: { label: 'Forcing frequency Ω', unit: 'rad/s', scale: 'log' },
     y: { label: '|X/F₀|', unit: 'm/N', scale: 'log' },
     curves: (_p, d: Derived<ChainDerived>): Curve[] => {
       const frf = d.values.frf;
       if (!frf) return [];
-      return masses.map((i, s) => ({ x: frf.Omega as number[], y: frf[`X${i}`].map((v) => v ?? NaN), label: `mass ${i}`, style: s }));
+      return masses.map((i, s) => ({ x: frf.Omega as number[], y: frf[`X${i}`].map((v) => v ?? NaN), label: `|X${SUB[i] ?? i}|`, style: s }));
     },
     // The current Ω on every mass's curve: the forced mass's first, so that it is the one dragged.
     markers: (p): Marker[] => {
@@ -50,7 +50,7 @@ export function frfPlot<I extends number>(masses: readonly I[]): CurvePlotSpec<C
 
 export function modalPlot<I extends number>(masses: readonly I[]): TimePlotSpec<ChainDemoParams<I>> {
   return {
-    kind: 'time', id: 'eta', title: 'Modal coordinates η (x = Φη)', y: { label: 'η', unit: 'm·√kg' },
+    kind: 'time', id: 'eta', title: 'Modal coordinates', y: { label: 'η (x = Φη)', unit: 'm·√kg' },
     series: masses.map((_, r) => ({ channel: `eta${r + 1}`, label: `η${SUB[r + 1]}` })),
   };
 }

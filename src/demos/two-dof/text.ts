@@ -13,7 +13,7 @@ export const twoDofText: DemoText = {
     String.raw`\begin{aligned} m_2\ddot x_2 &- c_2\,\dot x_1 + c_2\,\dot x_2 \\ &- k_2\,x_1 + k_2\,x_2 = 0 \end{aligned}`,
     String.raw`K = \begin{bmatrix} k_1+k_2 & -k_2 \\ -k_2 & k_2 \end{bmatrix}`,
     String.raw`K\varphi = \omega^2 M\varphi,\quad \det(K - \omega^2 M) = 0`,
-    String.raw`\text{forced: } {} + F_0\cos(\Omega t)\ \text{on mass } j,\quad (K - \Omega^2 M + i\Omega C)\mathbf X = F_0\mathbf e_j`,
+    String.raw`\begin{gathered} \text{forced: } {} + F_0\cos(\Omega t)\ \text{on mass } j, \\ (K - \Omega^2 M + i\Omega C)\mathbf X = F_0\mathbf e_j \end{gathered}`,
   ],
   about: chainAbout(2, String.raw`<p>Here $M = \operatorname{diag}(m_1, m_2)$, $K$ is the matrix shown above and $C$ has
   its pattern with $c_1$, $c_2$. For equal masses $m$ and equal springs $k$ the determinant gives
