@@ -74,7 +74,7 @@ export const absorber = defineDemo({
     const { wp, wa, w } = absorberFrequencies(q);
     const frf = { ...absorberFrf(q), ...absorberPhaseLags(q) };
     const peaks = absorberPeaks(q);
-    if (!peaks) notes.push('c2 = 0: the undamped peaks are infinite, so peaks is null.');
+    if (!peaks) notes.push('c2 = 0: the undamped peaks are infinite, so no peak is listed.');
     if (q.c2 === 0) notes.push('c2 = 0: the FRF amplitudes are signed (negative = in antiphase with the force).');
     else notes.push('c2 > 0: the FRF amplitudes are magnitudes.');
     if (frf.X1.includes(null)) {

@@ -52,7 +52,7 @@ export const base = defineDemo({
     }
     const frf = baseFrf(p.zeta);
     // Undamped, the frf point at r = 1 is null (no steady state there); at r = 1 itself the note above says so.
-    if (p.zeta === 0 && !isUndampedResonance(p.r, p.zeta)) notes.push('ζ = 0: the frf has no steady state at r = 1, so that point is null.');
+    if (p.zeta === 0 && !isUndampedResonance(p.r, p.zeta)) notes.push('ζ = 0: the frf has no steady state at r = 1, so that point does not exist.');
     return { values: { wn, Omega: p.r * wn, TR, phase: ph, frf }, notes };
   },
   solve(p) {
