@@ -29,7 +29,7 @@ test('loads and plays: eight blocks, the readouts, the frequency table and every
   for (const id of ['dispersion', 'shape', 'watch']) await expect(page.locator(`[data-plot="${id}"] path.series`).first()).toHaveAttribute('d', /L/);
   await expect(page.locator('[data-plot="dispersion"] .marker-label')).toHaveText('mode 1: most energy');
   // A pluck fills many energy bars.
-  const bars = await page.locator('[data-plot="energy"] .chain-bar-now').evaluateAll((rs) => rs.map((r) => Number(r.getAttribute('height'))));
+  const bars = await page.locator('[data-plot="mode-energy"] .chain-bar-now').evaluateAll((rs) => rs.map((r) => Number(r.getAttribute('height'))));
   expect(bars.filter((b) => b > 1).length).toBeGreaterThanOrEqual(4);
   const t0 = (await demoState(page)).t;
   await expect.poll(async () => (await demoState(page)).t).toBeGreaterThan(t0);
@@ -77,7 +77,7 @@ test('"Start in mode 3" starts that mode alone: one energy bar, and the chain ke
   s = await demoState(page);
   const phi = (s.derived.values.modes as number[][])[2];
   expect(offShape(await displacements(page), phi)).toBeLessThan(1e-9);
-  const bars = await page.locator('[data-plot="energy"] .chain-bar-now').evaluateAll((rs) => rs.map((r) => Number(r.getAttribute('height'))));
+  const bars = await page.locator('[data-plot="mode-energy"] .chain-bar-now').evaluateAll((rs) => rs.map((r) => Number(r.getAttribute('height'))));
   expect(bars.filter((b) => b > 0.5)).toHaveLength(1);
   expect(bars[2]).toBeGreaterThan(50);
 });

@@ -78,7 +78,7 @@ function shapePlot(el: HTMLElement): { update(p: P, c: StartContent): void; fram
 
 function energyPlot(el: HTMLElement): { update(p: P, d: D, c: StartContent): void; frame(f: Frame, p: P): void } {
   const f: PlotFrame = createPlotFrame(el, 'Energy per mode', { label: 'mode r', unit: '' }, { label: 'share of E(0)', unit: '%' });
-  f.root.dataset.plot = 'energy';
+  f.root.dataset.plot = 'mode-energy';
   const startG = svgEl('g', { class: 'chain-bars-start' }, f.marks);
   const nowG = svgEl('g', { class: 'chain-bars-now' }, f.marks);
   const labelG = svgEl('g', { class: 'chain-bar-labels' }, f.overlay);
