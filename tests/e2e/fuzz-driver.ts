@@ -101,6 +101,10 @@ export async function fuzz(page: Page, seed: number, count: number): Promise<Fuz
   }
   badText.push(...await onScreenText(page));
   await page.setViewportSize({ width: 1280, height: 860 });
+  // Kept runs are a store the user fills on purpose (up to four solved runs, each a whole trajectory): cleared
+  // before the heap is read, so the bound looks for leaks, not for what "Keep this run" was asked to keep.
+  const clear = page.locator('[data-action="clear-runs"]:enabled');
+  if (await clear.count()) await clear.click();
   const heapEnd = await heap(page);
   return { actions, heapWarm: heapWarm || heapEnd, heapEnd, badText };
 }
