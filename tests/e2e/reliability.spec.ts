@@ -41,8 +41,11 @@ for (const [i, id] of demoPages.entries()) {
     const r = await fuzz(page, BASE_SEED + i, FUZZ_ACTIONS);
     expect(r.actions, `seed ${BASE_SEED + i}`).toBe(FUZZ_ACTIONS);
     expect(r.badText, `seed ${BASE_SEED + i}`).toEqual([]);
-    // Heap after the run ≤ 1.2 × after warm-up (+1 MB slack for JIT and caches on short runs).
-    expect(r.heapEnd, `seed ${BASE_SEED + i}: heap ${r.heapWarm} → ${r.heapEnd}`).toBeLessThanOrEqual(r.heapWarm * 1.2 + 1e6);
+    // Heap after the run ≤ 1.2 × after warm-up, plus slack for what a feature allocates once on its first use
+    // (JIT, caches, a dialog, a table, the energy view): 3 MB in the short run of npm test, which can meet several
+    // features for the first time late in the run; 1 MB in test:fuzz's 300 actions, where a leak would show.
+    const slack = FUZZ_ACTIONS >= 100 ? 1e6 : 3e6;
+    expect(r.heapEnd, `seed ${BASE_SEED + i}: heap ${r.heapWarm} → ${r.heapEnd}`).toBeLessThanOrEqual(r.heapWarm * 1.2 + slack);
   });
 }
 
