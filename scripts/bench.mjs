@@ -11,8 +11,9 @@
 // Options: --only=size,latency,drag,animation,load,wp,heavy  --pages=free,beam  --changes=200  --anim-seconds=5
 //          --loads=3  --profile (unminified build in <dist>-profile, profiles where a budget is over)
 //          --deadline=570 (seconds: no new page is started late enough to push the run past about this)
+import { bundleOnce } from './ssr-bundle.mjs';
 import { spawn, spawnSync } from 'node:child_process';
-import { existsSync, mkdirSync, readdirSync, readFileSync, renameSync, rmSync, statSync, writeFileSync } from 'node:fs';
+import { existsSync, mkdirSync, readdirSync, readFileSync, statSync, writeFileSync } from 'node:fs';
 import { createServer } from 'node:net';
 import { dirname, join, relative, resolve } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
@@ -88,29 +89,6 @@ function ensureProfileBuild() {
   return out;
 }
 
-async function ensureBundle() {
-  const outDir = join(root, '.cache', 'bench');
-  const bundle = join(outDir, 'main.mjs');
-  const srcTime = Math.max(newest(join(root, 'src')), statSync(join(root, 'package.json')).mtimeMs);
-  if (existsSync(bundle) && statSync(bundle).mtimeMs >= srcTime) return bundle;
-  const { build } = await import('vite');
-  const tmp = join(root, '.cache', `bench-${process.pid}-${Date.now()}`);
-  await build({
-    configFile: false, root, logLevel: 'silent',
-    build: {
-      ssr: join(root, 'tests/bench/main.ts'), outDir: tmp, emptyOutDir: true, minify: false,
-      rollupOptions: { output: { entryFileNames: 'main.mjs', format: 'es' } },
-    },
-  });
-  mkdirSync(join(root, '.cache'), { recursive: true });
-  try {
-    if (existsSync(outDir)) rmSync(outDir, { recursive: true, force: true });
-    renameSync(tmp, outDir);
-  } catch {
-    rmSync(tmp, { recursive: true, force: true });
-  }
-  return bundle;
-}
 
 function freePort() {
   return new Promise((res, rej) => {
@@ -149,7 +127,7 @@ function writeReadme(section) {
 const phases = (args.only ?? 'size,latency,drag,animation,load,wp,heavy').split(',').map((s) => s.trim()).filter(Boolean);
 const buildInfo = ensureBuild(args.build ?? 'auto');
 const profileDist = args.profile === 'true' ? ensureProfileBuild() : undefined;
-const bundle = await ensureBundle();
+const bundle = await bundleOnce('tests/bench/main.ts', 'bench');
 const { runBench, textReport, markdownSection } = await import(pathToFileURL(bundle).href);
 const server = phases.some((p) => ['latency', 'drag', 'animation', 'load'].includes(p)) ? await serve(dist) : null;
 let results;

@@ -2,16 +2,8 @@ import { describe, expect, it } from 'vitest';
 import { settlingTime } from './settling.ts';
 import { free } from '../demos/free/definition.ts';
 import { fromFunction } from './trajectory.ts';
+import { lambertWm1 } from '../../tests/support/lambert-w.ts';
 
-/** W₋₁(z) for −1/e < z < 0, by Halley's iteration from the branch's asymptotic start. */
-function lambertWm1(z: number): number {
-  let w = Math.log(-z) - Math.log(-Math.log(-z));
-  for (let i = 0; i < 50; i++) {
-    const ew = Math.exp(w), f = w * ew - z;
-    w -= f / (ew * (w + 1) - ((w + 2) * f) / (2 * w + 2));
-  }
-  return w;
-}
 
 describe('settlingTime', () => {
   it('critical damping from rest: ωn t_s = −1 − W₋₁(−ε/e), where (1 + ωn t) e^{−ωn t} = ε', () => {

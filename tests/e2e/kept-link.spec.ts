@@ -5,16 +5,8 @@
  * (critical damping, Lambert W); and on a phone, touch-and-hold shows the crosshair (a tap still scrubs).
  */
 import { test, expect, openDemo, settledQuery } from './fixtures.ts';
+import { lambertWm1 } from '../support/lambert-w.ts';
 
-/** W₋₁(z), −1/e < z < 0, by Halley's iteration. */
-function lambertWm1(z: number): number {
-  let w = Math.log(-z) - Math.log(-Math.log(-z));
-  for (let i = 0; i < 50; i++) {
-    const ew = Math.exp(w), f = w * ew - z;
-    w -= f / (ew * (w + 1) - ((w + 2) * f) / (2 * w + 2));
-  }
-  return w;
-}
 
 test('free: kept runs through the link, gridlines, and the settling time at its closed form', async ({ page, log }) => {
   void log;
