@@ -2,7 +2,7 @@
  * Interaction latency of a demo page in headless Chromium: keyboard steps (ArrowRight / ArrowLeft, real input
  * through the DevTools protocol, Input.dispatchKeyEvent) on its parameter sliders, spread over its parameters
  * in rounds of blocks (see `schedule`). For every step:
- * input event → end of the synchronous update, and input event → end of the next rendered frame
+ * the work it causes (its listeners plus the update in the next frame), and input event → end of the next rendered frame
  * (see page-instrument.ts). The page is opened with ?t=0 (paused).
  */
 import type { CDPSession, Page } from '@playwright/test';
@@ -21,15 +21,15 @@ export interface SliderInfo {
 export interface LatencyRun {
   throttle: number;
   changes: number;
-  /** input event → end of the synchronous update (ms). */
+  /** The work one input causes (ms): its listeners plus the update it triggers in the next frame (InputRecord.update). */
   sync: Summary;
   /** input event → the next rAF callback, and → the end of that frame's rendering (ms). */
   raf: Summary;
   frame: Summary;
-  /** Per slider: the synchronous update's median and p95 (ms), to see which parameter is expensive. */
+  /** Per slider: the update's median and p95 (ms), to see which parameter is expensive. */
   perKey: Record<string, { n: number; median: number; p95: number }>;
   skipped: number;
-  /** The synchronous update split by the shell's phase marks (absent until the shell marks its phases). */
+  /** The update split by the shell's phase marks (absent until the shell marks its phases). */
   phases?: Record<string, Summary>;
   /** The run hit its time budget before all its changes. */
   cut: boolean;
@@ -132,7 +132,7 @@ Promise<{ run: LatencyRun; params: Params[] }> {
   const per1 = (k: string): number => count(k) * 1000;
   const perKey: LatencyRun['perKey'] = {};
   for (const s of sliders) {
-    const sync = recs.filter((r) => r.key === s.key).map((r) => r.tSync - r.tIn);
+    const sync = recs.filter((r) => r.key === s.key).map((r) => r.update);
     const sm = summarize(sync);
     perKey[s.key] = { n: sm.n, median: sm.median, p95: sm.p95 };
   }
@@ -143,7 +143,7 @@ Promise<{ run: LatencyRun; params: Params[] }> {
   return {
     run: {
       throttle, changes: recs.length, phases,
-      sync: summarize(recs.map((r) => r.tSync - r.tIn)),
+      sync: summarize(recs.map((r) => r.update)),
       raf: summarize(recs.map((r) => r.tRaf - r.tIn)),
       frame: summarize(recs.map((r) => r.tPaint - r.tIn)),
       perKey, skipped, cut,

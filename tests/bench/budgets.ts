@@ -11,10 +11,10 @@ export interface BudgetDef {
 }
 
 export const BUDGETS = {
-  sync: { id: 'sync', what: 'slider input → end of synchronous update, p95, unthrottled', limit: 4, unit: 'ms' },
+  sync: { id: 'sync', what: 'slider input → the work it causes (its listeners and the update in the next frame), p95, unthrottled', limit: 4, unit: 'ms' },
   // A drag's move updates in the next frame's solve: that update is held to the slider's budget.
   drag: { id: 'drag', what: 'drag pointer move → end of the update it causes (body and marker), p95, unthrottled', limit: 4, unit: 'ms' },
-  sync4x: { id: 'sync4x', what: 'slider input → end of synchronous update, p95, 4× CPU throttling', limit: 16, unit: 'ms' },
+  sync4x: { id: 'sync4x', what: 'slider input → the work it causes (its listeners and the update in the next frame), p95, 4× CPU throttling', limit: 16, unit: 'ms' },
   anim: { id: 'anim', what: 'animation script time per frame, p95', limit: 2, unit: 'ms' },
   js: { id: 'js', what: 'JS per demo page, gzip', limit: 40, unit: 'KB' },
   zip: { id: 'zip', what: 'offline zip', limit: 1.5, unit: 'MB' },

@@ -6,9 +6,9 @@
  *   then the first requestAnimationFrame after it and the end of that frame's rendering (a MessageChannel
  *   message posted from the rAF callback runs after style, layout and paint of that frame);
  * - slider input: a capture listener on window sees each `input` event of an `input.slider` first, a bubble
- *   listener on window sees it after the control's own listener has run the whole synchronous update
- *   (re-solve, plots, scene, readouts); then the next rAF and the end of its rendering; and the shell's phase
- *   marks, when it has them (see InputRecord.phases);
+ *   listener on window sees it after the control's own listeners; then the next rAF and the end of its
+ *   rendering, where the shell ran the update (re-solve, plots, scene, readouts) between its phase marks
+ *   (see InputRecord.update and InputRecord.phases);
  * - animation: requestAnimationFrame is wrapped so each callback's run time is recorded with its frame's
  *   timestamp (the clock's tick is a rAF callback), and a separate rAF loop records every frame's time.
  *
@@ -16,17 +16,22 @@
  */
 export interface InputRecord {
   key: string;
-  /** performance.now() at the input event (capture) and after the synchronous update (bubble), ms. */
+  /** performance.now() at the input event (capture) and after the control's own listeners (bubble), ms. */
   tIn: number;
   tSync: number;
+  /**
+   * The work this input caused (ms): its listeners (tSync − tIn) plus the update the shell ran for it in the next
+   * frame, from that frame's vl:start to its last vl: mark; the listeners alone when the shell marked nothing.
+   */
+  update: number;
   /** The next rAF callback and the end of that frame's rendering. */
   tRaf: number;
   tPaint: number;
   /**
    * The shell's own phases, if it marks them: `performance.mark('vl:start')` when a parameter change begins,
    * then `performance.mark('vl:<phase>')` at the end of each phase (e.g. vl:derive, vl:solve, vl:sample,
-   * vl:readouts, vl:panels, vl:plots, vl:scene). Each phase's duration is the time since the previous mark, ms;
-   * `pre` runs from the input event to vl:start, `post` from the last mark to the end of the update.
+   * vl:readouts, vl:panels, vl:plots, vl:scene), in the frame after the input. Each phase's duration is the time
+   * since the previous mark, ms; `handler` is the input's own listeners (the control, reconcile, notices).
    */
   phases?: Record<string, number>;
 }
@@ -111,18 +116,22 @@ export function instrumentPage(): void {
     const rec = current;
     current = null;
     rec.tSync = performance.now();
-    const marks = performance.getEntriesByType('mark').filter((m) => m.name.startsWith('vl:'));
-    if (marks.length > 1) {
-      // 'pre': the input event to vl:start (the control, reconcile, notices); 'post': the last mark to the end
-      // of the synchronous update (whatever the shell does after its last phase: live description, URL).
-      rec.phases = { pre: marks[0].startTime - rec.tIn! };
-      for (let i = 1; i < marks.length; i++) rec.phases[marks[i].name.slice(3)] = marks[i].startTime - marks[i - 1].startTime;
-      rec.phases.post = rec.tSync - marks[marks.length - 1].startTime;
-    }
-    for (const m of marks) performance.clearMarks(m.name);
+    for (const m of performance.getEntriesByType('mark')) if (m.name.startsWith('vl:')) performance.clearMarks(m.name);
     afterFrame((tRaf, tEnd) => {
       rec.tRaf = tRaf;
       rec.tPaint = tEnd;
+      // The shell coalesces input to one update per frame (src/shell/frame-scheduler.ts): the update this input
+      // caused ran in the frame just painted, between its vl:start and its last vl: mark.
+      const marks = performance.getEntriesByType('mark').filter((m) => m.name.startsWith('vl:'));
+      let s = marks.length - 1;
+      while (s >= 0 && marks[s].name !== 'vl:start') s--;
+      const handler = rec.tSync! - rec.tIn!;
+      if (s >= 0 && s < marks.length - 1) {
+        rec.phases = { handler };
+        for (let i = s + 1; i < marks.length; i++) rec.phases[marks[i].name.slice(3)] = marks[i].startTime - marks[i - 1].startTime;
+        rec.update = handler + marks[marks.length - 1].startTime - marks[s].startTime;
+      } else rec.update = handler;
+      for (const m of marks) performance.clearMarks(m.name);
       probe.inputs.push(rec as InputRecord);
       if (waiter && probe.inputs.length >= waiter.n) { const w = waiter; waiter = null; w.resolve(probe.inputs[w.n - 1]); }
     });

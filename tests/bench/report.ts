@@ -45,8 +45,8 @@ export function textReport(r: Results): string {
   out.push(`times in ms: median / p95 / max; ${r.settings.changes} slider steps per page and run; viewport ${r.settings.viewport}`);
   const demoPages = r.pages.filter((p) => p.latency);
   if (demoPages.length) {
-    out.push('', `Interaction: slider input → end of synchronous update ("sync") and → next rendered frame ("frame")`);
-    out.push(table(['page', 'n', 'sync', `≤${BUDGETS.sync.limit}`, 'frame', `${r.settings.throttle}× n`, `${r.settings.throttle}× sync`, `≤${BUDGETS.sync4x.limit}`, `${r.settings.throttle}× frame`, 'Node model', 'DOM (sync − model)'],
+    out.push('', `Interaction: slider input → the work it causes ("update": its listeners and the update the shell runs for it in the next frame) and → end of the next rendered frame ("frame")`);
+    out.push(table(['page', 'n', 'update', `≤${BUDGETS.sync.limit}`, 'frame', `${r.settings.throttle}× n`, `${r.settings.throttle}× update`, `≤${BUDGETS.sync4x.limit}`, `${r.settings.throttle}× frame`, 'Node model', 'DOM (update − model)'],
       demoPages.map((p) => {
         const l = p.latency!;
         return [p.page, String(l.normal.changes), mp(l.normal.sync), v(r, BUDGETS.sync, p.page), mp(l.normal.frame), String(l.throttled.changes), mp(l.throttled.sync),
@@ -55,7 +55,7 @@ export function textReport(r: Results): string {
       })));
     out.push('Node model = derive + solve + sampling (1201 points) of the same parameter sets, in Node (median / p95);');
     out.push('main thread per change (unthrottled, mean) from DevTools Performance metrics: script, layout, style, all tasks (ms), and layouts / style recalculations per change.');
-    out.push(table(['page', 'derive', 'solve', 'sample', 'most steps', 'slowest slider (median sync)', 'script', 'layout', 'style', 'all tasks', 'layouts', 'styles'], demoPages.filter((p) => p.model).map((p) => {
+    out.push(table(['page', 'derive', 'solve', 'sample', 'most steps', 'slowest slider (median update)', 'script', 'layout', 'style', 'all tasks', 'layouts', 'styles'], demoPages.filter((p) => p.model).map((p) => {
       const m = p.model!, c = p.latency!.normal.perChange;
       const worst = Object.entries(p.latency!.normal.perKey).sort((a, b) => b[1].median - a[1].median)[0];
       return [p.page, `${f(m.derive.median, 3)} / ${f(m.derive.p95, 3)}`, `${f(m.solve.median)} / ${f(m.solve.p95)}`, `${f(m.sample.median)} / ${f(m.sample.p95)}`,
@@ -64,7 +64,7 @@ export function textReport(r: Results): string {
   }
   const split = demoPages.filter((p) => p.latency!.normal.phases);
   if (split.length) {
-    out.push('', 'Synchronous update by the shell\'s phase marks (vl:*), unthrottled, median / p95');
+    out.push('', 'The update by the shell\'s phase marks (vl:*) in the frame after the input, unthrottled, median / p95');
     for (const p of split) {
       out.push(`  ${p.page}: ${Object.entries(p.latency!.normal.phases!).map(([k, s]) => `${k} ${f(s.median)} / ${f(s.p95)}`).join(', ')}`);
     }
@@ -178,7 +178,7 @@ export function markdownSection(r: Results): string {
   const split = r.pages.filter((p) => p.latency?.normal.phases);
   if (split.length) {
     const names = [...new Set(split.flatMap((p) => Object.keys(p.latency!.normal.phases!)))];
-    lines.push('', 'The synchronous update by the shell\'s phase marks (unthrottled, median / p95 ms; `pre` is the control and reconcile before `vl:start`, `post` what follows the last mark):', '');
+    lines.push('', 'The update by the shell\'s phase marks in the frame after the input (unthrottled, median / p95 ms; `handler` is the input\'s own listeners: the control, reconcile, notices):', '');
     lines.push(`| page | ${names.join(' | ')} |`, `|---|${names.map(() => '---').join('|')}|`);
     for (const p of split) {
       const ph = p.latency!.normal.phases!;
