@@ -40,6 +40,9 @@ test('the checks as run here find violations: a nameless button, faint text, fai
   expect(v.some((x) => x.includes('button-name'))).toBe(true);
   expect(v.some((x) => x.includes('color-contrast') && x.includes('#eq-h'))).toBe(true);
   expect(await axeViolations(page, 'transport', { include: ['.transport'], rules: ['button-name'] })).toHaveLength(1);
+  // The playing run's scope and rules (every rule but the two geometric ones) still see it.
+  expect(await axeViolations(page, 'transport', { include: ['.transport'], disable: ['color-contrast', 'target-size'] }))
+    .toEqual([expect.stringContaining('button-name')]);
   expect(await faintGlyphs(page, 'broken')).toEqual([expect.stringMatching(/^broken: faint glyphs, Equation 2: 1\.\d\d:1$/)]);
 });
 
@@ -94,11 +97,15 @@ for (const id of demoPages) {
       v.push(...(await axeViolations(page, `${id} ${theme} paused`, { rules: CONTRAST })), ...(await faintGlyphs(page, `${id} ${theme}`)));
     }
     await setTheme(page, 'light');
-    // Playing changes the transport (the play button's name and state) and the numbers: axe on the transport.
+    // Playing changes the transport's names and states (the play button's label and aria-pressed), not its
+    // colours or sizes (the same elements, the same styles): axe on the transport without its two page-wide,
+    // geometry-based rules (colour contrast and target size, most of a scoped run's time), checked paused above.
     await page.locator('[data-action="play"]').click();
-    v.push(...(await axeViolations(page, `${id} playing`, { include: ['.transport'] })));
+    v.push(...(await axeViolations(page, `${id} playing`, { include: ['.transport'], disable: ['color-contrast', 'target-size'] })));
     await page.locator('[data-action="play"]').click();
-    for (const dlg of ['embed', 'export', 'display']) {
+    // The embed and export dialogs list the demo's keys and channels; the display dialog is the same markup on
+    // every page (src/shell/display-dialog.ts takes no demo data), checked on free's page below.
+    for (const dlg of id === 'free' ? ['embed', 'export', 'display'] : ['embed', 'export']) {
       await page.locator(`[data-action="${dlg}"]`).click();
       v.push(...(await axeViolations(page, `${id} ${dlg} dialog`, { include: ['dialog[open]'] })));
       await page.keyboard.press('Escape');

@@ -26,17 +26,20 @@ export interface AxeScope {
   include?: string[];
   /** Only these rules (default: every WCAG 2.2 AA rule). */
   rules?: string[];
+  /** Every WCAG 2.2 AA rule but these. */
+  disable?: string[];
 }
 
 /** The violations axe finds, one line each (`what: rule (impact) targets`); [] when clean. */
 export async function axeViolations(page: Page, what: string, scope: AxeScope = {}): Promise<string[]> {
   if (!(await page.evaluate(() => 'axe' in window))) await page.evaluate(source);
-  const found = await page.evaluate(async ({ include, rules, tags, glyphs }) => {
+  const found = await page.evaluate(async ({ include, rules, disable, tags, glyphs }) => {
     const context = include ? { include: include.map((s) => [s]), exclude: [[glyphs]] } : { exclude: [[glyphs]] };
     const runOnly = rules ? { type: 'rule', values: rules } : { type: 'tag', values: tags };
     const axe = (window as unknown as { axe: { run: (c: object, o: object) => Promise<{ violations: { id: string; impact: string; nodes: { target: string[] }[] }[] }> } }).axe;
-    const r = await axe.run(context, { runOnly, resultTypes: ['violations'] });
+    const off = Object.fromEntries((disable ?? []).map((id) => [id, { enabled: false }]));
+    const r = await axe.run(context, { runOnly, rules: off, resultTypes: ['violations'] });
     return r.violations.map((v) => ({ id: v.id, impact: v.impact, targets: v.nodes.slice(0, 3).map((n) => n.target.join(' ')) }));
-  }, { include: scope.include, rules: scope.rules, tags: TAGS, glyphs: GLYPHS });
+  }, { include: scope.include, rules: scope.rules, disable: scope.disable, tags: TAGS, glyphs: GLYPHS });
   return found.map((v) => `${what}: ${v.id} (${v.impact}) ${v.targets.join(' | ')}`);
 }
