@@ -10,28 +10,7 @@ import { test, expect, settle, settledQuery } from './fixtures.ts';
 import { csvAgainstCli } from './cli-match.ts';
 import { demoPages } from './demo-pages.ts';
 import { JSDOM } from 'jsdom';
-import { readFileSync } from 'node:fs';
-import type { Page } from '@playwright/test';
-
-async function saved(page: Page, click: () => Promise<void>): Promise<{ name: string; data: Buffer }> {
-  const [dl] = await Promise.all([page.waitForEvent('download'), click()]);
-  const path = await dl.path();
-  return { name: dl.suggestedFilename(), data: readFileSync(path!) };
-}
-
-function parseCsv(text: string): string[][] {
-  return text.trimEnd().split('\r\n').map((line) => {
-    const out: string[] = [];
-    let f = '', q = false;
-    for (let i = 0; i < line.length; i++) {
-      const c = line[i];
-      if (q) { if (c === '"' && line[i + 1] === '"') { f += '"'; i++; } else if (c === '"') q = false; else f += c; }
-      else if (c === '"') q = true; else if (c === ',') { out.push(f); f = ''; } else f += c;
-    }
-    out.push(f);
-    return out;
-  });
-}
+import { parseCsv, saved } from './csv-download.ts';
 
 for (const id of demoPages) {
   test(`${id}: themes, units, exports, copy link and play raise no CSP violation`, async ({ page, log, baseURL }) => {
