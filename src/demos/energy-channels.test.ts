@@ -60,6 +60,11 @@ describe('energy channels: KE + PE + Ediss − Ein constant to 1e-8 of the large
   // energy that flowed, not of KE: errors near rtol = 1e-10 of what flowed are then above 1e-8 of KE (observed
   // 2.4e-8 and 2.8e-8 of KE; 3e-11 and 4.2e-10 of what flowed). Checked against what flowed, to 1e-9.
   // (A random road holds 1.2e-8 of KE even over its first second: its roughness keeps that much flowing.)
+  // The drift is the motion's own local error, not the quadratures': with Ediss and Ein inside the error norm too
+  // (atol 1e-12 J, or 1e-15 J) it is unchanged (sine Ω = 40: 3.0e-8 of KE; random: 3.4e-8), while a tighter rtol
+  // on the whole state shrinks it (3e-11: 7.3e-9 and 1.1e-8; 1e-11: 2.7e-9 and 5.5e-9) at 1.2–1.45 × the steps
+  // and with other x and v (the reference cases' numbers). So no separate control of the energy states can bring
+  // these runs to 1e-8 of KE, and they stay the documented exception.
   for (const c of [{ road: 'sine', Omega: 40 }, { road: 'random', tEnd: 10 }] as Params[]) {
     it(`quarter-car ${JSON.stringify(c)}: to 1e-10 of the largest energy that flowed`, () => {
       const m = model('quarter-car');
