@@ -34,3 +34,25 @@ export function ghostFooter(ghosts: readonly Ghost[] | undefined): LegendItem[] 
 export function ghostPath(g: SVGGElement, d: string, style: SeriesStyle, i: number): void {
   svgEl('path', { class: 'ghost', d, stroke: style.color, 'stroke-dasharray': ghostStyle(i).dash, 'stroke-width': 1.6, fill: 'none', 'data-ghost': i }, g);
 }
+
+/** True when two lists are the same kept runs with the same labels (a panel then need not redraw). */
+export function sameGhosts(a: readonly Ghost[], b: readonly Ghost[]): boolean {
+  return a.length === b.length && a.every((g, i) => g.traj === b[i].traj && g.label === b[i].label);
+}
+
+/** Every value of a channel over the kept runs (for a plot's extent). */
+export function ghostValues(ghosts: readonly Ghost[], channel: string, f = 1): number[] {
+  return ghosts.flatMap((g) => Array.from(g.sampled.values[channel] ?? [], (v) => v * f));
+}
+
+/**
+ * The kept runs' curves of one series into `g` (what was there replaced): channel `y` against channel `x`, or
+ * against time when `x` is null; a run without the channel draws nothing.
+ */
+export function drawGhostCurves(g: SVGGElement, ghosts: readonly Ghost[], x: string | null, y: string, path: (xs: ArrayLike<number>, ys: ArrayLike<number>) => string, style: SeriesStyle): void {
+  g.replaceChildren();
+  ghosts.forEach((gh, i) => {
+    const xs = x === null ? gh.sampled.t : gh.sampled.values[x], ys = gh.sampled.values[y];
+    if (xs && ys) ghostPath(g, path(xs, ys), style, i);
+  });
+}

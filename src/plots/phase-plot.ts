@@ -1,4 +1,4 @@
-/** A phase portrait: one channel against another, with a dot at the current state. */
+/** A phase portrait: one channel against another, with a dot at the current state and the kept runs' paths faded under it. */
 import { createPlotFrame, extent } from './plot-frame.ts';
 import { linePath } from './line-path.ts';
 import { FAINT, seriesStyle } from './series-style.ts';
@@ -8,11 +8,13 @@ import type { PlotData, PlotView } from './plot-view.ts';
 import { unitView, SI_UNITS } from '../core/display-units.ts';
 import { timeRows } from './table-rows.ts';
 import { nearestOnPath } from './nearest-on-path.ts';
+import { drawGhostCurves, ghostFooter, ghostValues } from './ghost-lines.ts';
 
 export function phasePlot(container: HTMLElement, spec: PhasePlotSpec): PlotView {
   const f = createPlotFrame(container, spec.title, spec.x, spec.y);
   f.root.dataset.plot = spec.id;
   const extraG = svgEl('g', { class: 'extra' }, f.marks);
+  const ghostsG = svgEl('g', { class: 'ghosts' }, f.marks);
   const st = seriesStyle(0);
   const path = svgEl('path', { class: 'series', stroke: st.color, 'stroke-width': st.width, fill: 'none' }, f.marks);
   const dot = svgEl('circle', { r: 5, class: 'cursor-dot dot-scrub', fill: st.color }, f.overlay);
@@ -41,9 +43,12 @@ export function phasePlot(container: HTMLElement, spec: PhasePlotSpec): PlotView
       const ux = unitView(spec.x.channel, spec.x.unit, data.units ?? SI_UNITS), uy = unitView(spec.y.channel, spec.y.unit, data.units ?? SI_UNITS);
       fx = ux.factor; fy = uy.factor;
       const box = spec.minDomain?.(data.params) ?? {};
-      const ex = extent([...Array.from(xs, (v) => v * fx), ...(box.x ?? []).map((v) => v * fx)]);
-      const ey = extent([...Array.from(ys, (v) => v * fy), ...(box.y ?? []).map((v) => v * fy)]);
-      f.layout(ex, ey, [], { x: ux.unit, y: uy.unit });
+      // Kept runs: each one's own path (x, y), in the axes with the current one.
+      const ghosts = data.ghosts ?? [];
+      const ex = extent([...Array.from(xs, (v) => v * fx), ...(box.x ?? []).map((v) => v * fx), ...ghostValues(ghosts, spec.x.channel, fx)]);
+      const ey = extent([...Array.from(ys, (v) => v * fy), ...(box.y ?? []).map((v) => v * fy), ...ghostValues(ghosts, spec.y.channel, fy)]);
+      f.layout(ex, ey, [], { x: ux.unit, y: uy.unit }, ghostFooter(ghosts));
+      drawGhostCurves(ghostsG, ghosts, spec.x.channel, spec.y.channel, (a, b) => linePath(a, b, f.x, f.y, fx, fy), st);
       const xv = f.x.domain(), yv = f.y.domain();
       const extra = spec.extra?.(data.params, { x: [xv[0] / fx, xv[1] / fx], y: [yv[0] / fy, yv[1] / fy] }) ?? [];
       path.setAttribute('d', linePath(xs, ys, f.x, f.y, fx, fy));

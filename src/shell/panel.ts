@@ -5,6 +5,7 @@
 import type { Derived, DerivedValues } from '../core/demo-model.ts';
 import type { Params } from '../core/param.ts';
 import type { Frame, Trajectory } from '../core/trajectory.ts';
+import type { Ghost } from '../plots/ghost-lines.ts';
 
 export interface PanelApi<P extends Params = Params> {
   /** Change some parameters (validated and reconciled like any other change); returns the notices. */
@@ -20,6 +21,11 @@ export interface PanelApi<P extends Params = Params> {
 export interface PanelInstance<P extends Params = Params, D extends DerivedValues = DerivedValues> {
   update(p: P, d: Derived<D>, traj: Trajectory): void;
   frame?(f: Frame, p: P): void;
+  /**
+   * A panel that draws its own time or curve plots: the kept runs ("Keep this run"), labelled against the current
+   * parameters, after every solve and whenever they change (sameGhosts in ghost-lines.ts tells a redraw is due).
+   */
+  ghosts?(ghosts: readonly Ghost[]): void;
 }
 
 export interface PanelSpec<P extends Params = Params, D extends DerivedValues = DerivedValues> {

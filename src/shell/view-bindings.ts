@@ -78,6 +78,7 @@ export function recompute(model: AnyDemo, v: BoundViews, p: Params, t: number): 
 export function redrawPlots(v: BoundViews, p: Params, s: Solved): void {
   const ghosts = v.ghosts(p);
   for (const plot of v.plots) plot.update({ params: p, derived: s.derived, traj: s.traj, sampled: s.sampled, units: v.units(), ghosts });
+  for (const panel of v.panels) panel.ghosts?.(ghosts);
   for (const plot of v.plots) plot.cursor(s.frame);
   for (const tb of v.tables) tb.refresh();
 }

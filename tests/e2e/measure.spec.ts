@@ -1,12 +1,12 @@
 /**
  * The time plots as instruments (issue 21, and the crosshair of issue 18). Generated over the registry, one page
- * load per demo: "Keep this run", then a parameter change, leaves a labelled ghost on every time and curve plot
- * and a `keep` in the URL; the crosshair readout on every time plot shows each series' value at its t, equal to
+ * load per demo: "Keep this run", then a parameter change, leaves a labelled ghost on every time, phase and curve
+ * plot (the demo panels' own plots too) and a `keep` in the URL; the crosshair readout on every time plot shows each series' value at its t, equal to
  * what `vibrationLab.state()` reports there. Then on the pendulum: the measured period at five amplitudes within
  * 1e-4 of the exact T. Over http (tests/e2e/kept-link.spec.ts has the link round trip, also from disk).
  */
 import type { Page } from '@playwright/test';
-import { test, expect, openDemo, settledQuery } from './fixtures.ts';
+import { test, expect, openDemo, settledQuery, afterFrames } from './fixtures.ts';
 import { demos } from '../../src/demos/registry.ts';
 import type { NumberParam } from '../../src/core/param.ts';
 
@@ -32,6 +32,9 @@ async function readCrosshair(page: Page, id: string, share: number): Promise<{ t
   }));
 }
 
+/** Views of one instant, not of the run: no kept run is drawn on them. */
+const INSTANT = ['energy-bars', 'shape', 'mode-energy'];
+
 for (const model of demos) {
   const changed = model.params.find((d): d is NumberParam => d.kind === 'number' && d.key !== 'tEnd' && !d.integer);
   test(`${model.id}: a kept run survives a parameter change, and the crosshair reads every series`, async ({ page, log }) => {
@@ -40,12 +43,18 @@ for (const model of demos) {
     await page.click('[data-action="keep-run"]');
     expect(changed, 'a number parameter to change').toBeTruthy();
     await page.evaluate(([k, v]) => window.vibrationLab!.setParams({ [k]: v }), [changed!.key, nextValue(changed!)] as const);
-    // The page's plots (#plots); a demo panel's own extra plots (forced's transient and log-M) are not covered.
-    const kinds = await page.evaluate(() => [...document.querySelectorAll<HTMLElement>('#plots [data-plot]')].map((f) => ({
-      id: f.dataset.plot!, ghosts: f.querySelectorAll('.ghosts .ghost').length, footer: f.querySelector('.plot-footer .legend-label')?.textContent ?? null,
-      time: !!f.querySelector('.plot-tools'), phase: !f.querySelector('.ghosts'),
-    })));
-    for (const k of kinds.filter((x) => !x.phase)) {
+    // Every time, phase and curve plot of the page, the demo panels' own plots included (their optional ones
+    // switched on first, after the change, so they are first drawn with the kept run already there). Left out: the
+    // views of one instant (the energy bars, the chain's shape and energy per mode at the scrubber's time).
+    for (const box of await page.locator('[data-panel] input[type="checkbox"][data-toggle]:not(:checked)').all()) await box.check();
+    await afterFrames(page, 2);
+    const kinds = await page.evaluate((instant) => [...document.querySelectorAll<HTMLElement>('[data-plot], [data-panel-plot]')]
+      .filter((f) => !instant.includes(f.dataset.plot ?? '')).map((f) => ({
+        id: f.dataset.plot ?? `panel ${f.dataset.panelPlot}`, ghosts: f.querySelectorAll('.ghosts .ghost').length, footer: f.querySelector('.plot-footer .legend-label')?.textContent ?? null,
+        time: !!f.closest('#plots') && !!f.querySelector('.plot-tools'),
+      })), INSTANT);
+    expect(kinds.length).toBeGreaterThan(0);
+    for (const k of kinds) {
       expect(k.ghosts, `${k.id}: ghost curves`).toBeGreaterThan(0);
       expect(k.footer, `${k.id}: the kept run's label`).toMatch(/^run 1: .+ = /);
       expect(k.footer).not.toContain('the same parameters');

@@ -2,7 +2,7 @@
  * The phase portrait of duffing with its optional Poincaré section: the path (x, ẋ) of the whole run, a dot at the
  * current state, and one dot per forcing period (poincare.ts), solid up to the current time and faint after it, so
  * the section fills in as the run plays. A panel, because the shared phase plot draws no points from the run.
- * It also records each run for the amplitude plot (latest-run.ts).
+ * It also records each run for the amplitude plot (latest-run.ts). The kept runs' paths are drawn faded under it.
  */
 import type { PanelSpec } from '../../shell/panel.ts';
 import type { Trajectory } from '../../core/trajectory.ts';
@@ -14,6 +14,8 @@ import { h, uid } from '../../dom/html.ts';
 import { setAttrs, svgEl } from '../../dom/svg.ts';
 import { poincareSection, type PoincareSection } from './poincare.ts';
 import { recordRun } from './latest-run.ts';
+import { drawGhostCurves, ghostFooter, ghostValues, sameGhosts, type Ghost } from '../../plots/ghost-lines.ts';
+import { seriesStyle } from '../../plots/series-style.ts';
 import type { DuffingDemoDerived, DuffingDemoParams } from './params.ts';
 
 type P = DuffingDemoParams;
@@ -58,6 +60,8 @@ export const phasePanel: PanelSpec<P, DuffingDemoDerived> = {
     f.root.dataset.panelPlot = 'phase';
     f.svg.setAttribute('aria-label', 'Phase portrait: velocity against displacement over the run, with a dot at the current state and the Poincaré section');
     el.append(note);
+    const ghostsG = svgEl('g', { class: 'ghosts' }, f.marks);
+    let kept: readonly Ghost[] = [];
     const path = svgEl('path', { class: 'series', stroke: 'var(--series-1)', 'stroke-width': 1.25, fill: 'none' }, f.marks);
     const dotsG = svgEl('g', { class: 'duffing-poincare' }, f.marks);
     const cursor = svgEl('circle', { r: 5, class: 'cursor-dot', fill: 'var(--series-1)' }, f.overlay);
@@ -79,7 +83,8 @@ export const phasePanel: PanelSpec<P, DuffingDemoDerived> = {
     const draw = (): void => {
       if (!last) return;
       const { xs, vs, section } = last;
-      f.layout(extent([...xs, ...section.x]), extent([...vs, ...section.v]), []);
+      f.layout(extent([...xs, ...section.x, ...ghostValues(kept, 'x')]), extent([...vs, ...section.v, ...ghostValues(kept, 'v')]), [], {}, ghostFooter(kept));
+      drawGhostCurves(ghostsG, kept, 'x', 'v', (a, b) => linePath(a, b, f.x, f.y), seriesStyle(0));
       path.setAttribute('d', linePath(xs, vs, f.x, f.y));
       path.classList.toggle('duffing-path-dense', section.t.length > MANY_PERIODS);
       dotsG.replaceChildren();
@@ -113,6 +118,11 @@ export const phasePanel: PanelSpec<P, DuffingDemoDerived> = {
         recordRun(p, traj);
         const s = sampleTrajectory(traj, pathSamples(traj));
         last = { traj, p, xs: s.values.x, vs: s.values.v, section: poincareSection(traj, p) };
+        draw();
+      },
+      ghosts(g) {
+        if (sameGhosts(g, kept)) return;
+        kept = g;
         draw();
       },
       frame(fr) {

@@ -5,6 +5,7 @@
  * - M against r on log axes (the Bode magnitude), where the slopes 0 and −2 (force) or +2 and 0 (unbalance)
  *   far from resonance are straight lines: the shared curve plot fixes its axis scale when it is built, so the
  *   log version is a second curve plot.
+ * Both draw the kept runs faded under the current run (a kept run's transient formed from its own x and xs).
  */
 import type { Derived, ParamsOfDemo } from '../../core/demo-model.ts';
 import type { ForcedDerivedValues } from '../../models/harmonic-force-derived.ts';
@@ -20,6 +21,8 @@ import type { forced } from './definition.ts';
 import { logGrid, magnificationCurves, magnificationMarkers } from './response-curves.ts';
 import { magnification, type Excitation } from '../../models/harmonic-force.ts';
 import { resonancePeak } from '../../models/harmonic-force-derived.ts';
+import { sameGhosts, type Ghost } from '../../plots/ghost-lines.ts';
+import type { Sampled } from '../../plots/sampled.ts';
 
 type P = ParamsOfDemo<typeof forced>;
 type D = ForcedDerivedValues;
@@ -38,6 +41,14 @@ export function logMRange(r: number, zeta: number, excitation: Excitation): [num
   const here = magnification(r, zeta, excitation) ?? 0;
   const hi = zeta === 0 ? Math.max(100, Math.min(here * 2, 1e4)) : Math.max(2, peak * 2, here * 1.5);
   return [lo, hi];
+}
+
+/** The samples with the transient x − xs added as the channel `xt`. */
+function withTransient(sampled: Sampled): Sampled {
+  const x = sampled.values.x, xs = sampled.values.xs;
+  const xt = new Float64Array(sampled.t.length);
+  for (let i = 0; i < xt.length; i++) xt[i] = x[i] - xs[i];
+  return { ...sampled, values: { ...sampled.values, xt } };
 }
 
 function toggle(name: string, on: boolean): HTMLInputElement {
@@ -79,6 +90,7 @@ export const extraPlotsPanel: PanelSpec<P, D> = {
     });
     let last: PlotData | null = null;
     let lastFrame: Frame | null = null;
+    let kept: readonly Ghost[] = [];
     const show = (): void => {
       transient.root.hidden = !tBox.checked;
       logM.root.hidden = !lBox.checked;
@@ -100,12 +112,13 @@ export const extraPlotsPanel: PanelSpec<P, D> = {
     show();
     return {
       update(p: P, d: Derived<D>, traj: Trajectory) {
-        const sampled = sampleTrajectory(traj);
-        const xt = new Float64Array(sampled.t.length);
-        const x = sampled.values.x, xs = sampled.values.xs;
-        for (let i = 0; i < xt.length; i++) xt[i] = x[i] - xs[i];
-        sampled.values.xt = xt;
-        last = { params: p, derived: d, traj, sampled, units: SI_UNITS };
+        last = { params: p, derived: d, traj, sampled: withTransient(sampleTrajectory(traj)), units: SI_UNITS, ghosts: kept };
+        redraw();
+      },
+      ghosts(g) {
+        if (sameGhosts(g, kept)) return;
+        kept = g.map((k) => ({ ...k, sampled: withTransient(k.sampled) }));
+        if (last) last = { ...last, ghosts: kept };
         redraw();
       },
       frame(f: Frame) {

@@ -3,7 +3,8 @@
  * only: x(t) with the envelope through the turning points (straight lines at ζ = 0), the turning points marked,
  * the stick band ±xf shaded, and on request the same start with the friction replaced by the equivalent viscous
  * damping ζ_eq = 2xf/(πX0). Its figure goes first into the page's plot grid (the panel's own section stays
- * empty and hidden), with a cursor at the current time and a data table like the shared plots.
+ * empty and hidden), with a cursor at the current time and a data table like the shared plots, and the kept runs'
+ * x(t) faded under it.
  */
 import type { PanelSpec } from '../../shell/panel.ts';
 import type { Trajectory } from '../../core/trajectory.ts';
@@ -20,6 +21,8 @@ import { frictionConstants, type FrictionParams } from '../../models/coulomb-fri
 import type { FrictionDerived } from '../../models/coulomb-friction-derived.ts';
 import { frictionResult, type FrictionDemoParams } from './definition.ts';
 import { envelope, equivalentZeta, turningPoints, viscousComparison, type Turning } from './decay.ts';
+import { noteText, rich } from './displacement-note.ts';
+import { drawGhostCurves, ghostFooter, ghostValues, sameGhosts, type Ghost } from '../../plots/ghost-lines.ts';
 
 type D = Derived<FrictionDerived['values']>;
 
@@ -52,21 +55,6 @@ function sampleEnvelope(p: FrictionParams, traj: Trajectory): { env: Drawn['env'
   return { env: { t, a }, X0: e.X0 };
 }
 
-/** Plain text with x_f, ζ_eq written as subscripts (HTML nodes, never parsed). */
-function rich(text: string): (string | HTMLElement)[] {
-  return text.split(/(x_f|ζ_eq)/).map((part) => (part === 'x_f' ? h('span', {}, 'x', h('sub', {}, 'f')) : part === 'ζ_eq' ? h('span', {}, 'ζ', h('sub', {}, 'eq')) : part));
-}
-
-function noteText(p: FrictionParams, hasEnvelope: boolean, moves: boolean, turned: boolean, xf: number): string {
-  if (p.mu === 0) return 'No friction: nothing sticks, and any decay is the viscous exponential.';
-  if (!moves) return 'The block starts at rest inside the stick band ±x_f and never moves.';
-  if (!(p.zeta < 1)) return 'With ζ ≥ 1 there is no oscillation: no turning points to draw an envelope through.';
-  if (!hasEnvelope || !turned) return 'No turning point before t_end yet: a longer duration shows the envelope.';
-  return p.zeta === 0
-    ? `The turning points (dots) fall by 2x_f = ${formatValue(2 * xf * 1000, 3)} mm per half-cycle: they lie on straight lines.`
-    : 'With ζ > 0 the turning points (dots) approach A* + (X₀ − A*)e^(−ζωn t), A* < 0: the envelope is no longer straight.';
-}
-
 export const displacementPlot: PanelSpec<FrictionDemoParams, D['values']> = {
   id: 'displacement',
   title: 'Displacement',
@@ -84,6 +72,8 @@ export const displacementPlot: PanelSpec<FrictionDemoParams, D['values']> = {
     const bandLines = svgEl('g', { class: 'ref-lines' }, f.marks);
     const envG = svgEl('g', { class: 'fr-envelope' }, f.marks);
     const envPaths = [0, 1].map(() => svgEl('path', { class: 'fr-envelope-line', fill: 'none', stroke: ENVELOPE_STYLE.color, 'stroke-dasharray': ENVELOPE_STYLE.dash, 'stroke-width': ENVELOPE_STYLE.width }, envG));
+    const ghostsG = svgEl('g', { class: 'ghosts' }, f.marks);
+    let kept: readonly Ghost[] = [];
     const eqPath = svgEl('path', { class: 'series fr-eq', fill: 'none', stroke: EQ_STYLE.color, 'stroke-dasharray': EQ_STYLE.dash, 'stroke-width': EQ_STYLE.width }, f.marks);
     const xPath = svgEl('path', { class: 'series fr-x', fill: 'none', stroke: X_STYLE.color, 'stroke-width': X_STYLE.width }, f.marks);
     const turnsG = svgEl('g', { class: 'markers fr-turns' }, f.marks);
@@ -115,13 +105,14 @@ export const displacementPlot: PanelSpec<FrictionDemoParams, D['values']> = {
       const d = drawn;
       if (!d) return;
       const on = box.checked && d.eq !== null;
-      const all: number[] = [d.xf, -d.xf, ...d.x];
+      const all: number[] = [d.xf, -d.xf, ...d.x, ...ghostValues(kept, 'x')];
       if (on && d.eq) all.push(...d.eq);
       if (d.env) for (const a of d.env.a) all.push(a, -a);
       const legend = [{ label: 'x', style: X_STYLE }];
       if (d.env) legend.push({ label: 'envelope', style: ENVELOPE_STYLE });
       if (on) legend.push({ label: 'equiv. viscous', style: EQ_STYLE });
-      f.layout([0, Math.max(d.tEnd, 1e-9)], extent(all), legend);
+      f.layout([0, Math.max(d.tEnd, 1e-9)], extent(all), legend, {}, ghostFooter(kept));
+      drawGhostCurves(ghostsG, kept, null, 'x', (a, b) => linePath(a, b, f.x, f.y), X_STYLE);
       width = f.width;
       const [x0, x1] = f.x.range();
       xPath.setAttribute('d', linePath(d.t, d.x, f.x, f.y));
@@ -193,6 +184,7 @@ export const displacementPlot: PanelSpec<FrictionDemoParams, D['values']> = {
         note.replaceChildren(...rich(noteText(p, env !== null, moves, turns.length > 0, xf)));
         render();
       },
+      ghosts(g) { if (!sameGhosts(g, kept)) { kept = g; render(); } },
       frame(fr) { cursor(fr.t); },
     };
   },

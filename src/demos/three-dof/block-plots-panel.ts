@@ -1,6 +1,7 @@
 /**
  * "One plot per block": behind a toggle, x1(t), x2(t) and x3(t) each on its own plot, as the original drew them
- * (its block-2 plot showed block 3: here each plot is its own channel). Drawn with the shared time plot.
+ * (its block-2 plot showed block 3: here each plot is its own channel). Drawn with the shared time plot, the kept
+ * runs faded under each.
  */
 import type { Derived } from '../../core/demo-model.ts';
 import type { PanelSpec } from '../../shell/panel.ts';
@@ -10,6 +11,7 @@ import { h } from '../../dom/html.ts';
 import { timePlot } from '../../plots/time-plot.ts';
 import { sampleTrajectory } from '../../plots/sampled.ts';
 import { SI_UNITS } from '../../core/display-units.ts';
+import { sameGhosts, type Ghost } from '../../plots/ghost-lines.ts';
 import type { ChainDemoParams, ChainDerived } from '../shared/dof-chain-definition.ts';
 
 type P = ChainDemoParams<1 | 2 | 3>;
@@ -28,6 +30,7 @@ export const blockPlotsPanel: PanelSpec<P, ChainDerived> = {
     }));
     let last: PlotData | null = null;
     let lastFrame: Frame | null = null;
+    let kept: readonly Ghost[] = [];
     const redraw = (): void => {
       if (!last || !box.checked) return;
       for (const v of plots) v.update(last);
@@ -43,7 +46,13 @@ export const blockPlotsPanel: PanelSpec<P, ChainDerived> = {
     show();
     return {
       update(p: P, d: Derived<ChainDerived>, traj: Trajectory) {
-        last = { params: p, derived: d, traj, sampled: sampleTrajectory(traj), units: SI_UNITS };
+        last = { params: p, derived: d, traj, sampled: sampleTrajectory(traj), units: SI_UNITS, ghosts: kept };
+        redraw();
+      },
+      ghosts(g) {
+        if (sameGhosts(g, kept)) return;
+        kept = g;
+        if (last) last = { ...last, ghosts: g };
         redraw();
       },
       frame(f: Frame) {
