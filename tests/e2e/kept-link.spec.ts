@@ -2,10 +2,14 @@
  * Kept runs through the link, on free (issue 21), over http and from disk (file://): a bad kept run in the link
  * gets a notice and is dropped, a kept run survives a parameter change and a fresh load of the page's own link
  * (solved again from its parameters); gridlines from the Display dialog; the settling time at its closed form
- * (critical damping, Lambert W); and on a phone, touch-and-hold shows the crosshair (a tap still scrubs).
+ * (critical damping, Lambert W); the exports carry the kept runs (the CSV each one's series, equal to the CLI's
+ * for its parameters, and all its parameters; the SVG their labels); and on a phone, touch-and-hold shows the
+ * crosshair (a tap still scrubs).
  */
 import { test, expect, openDemo, settledQuery } from './fixtures.ts';
 import { lambertWm1 } from '../support/lambert-w.ts';
+import { exportedCsv, saved } from './csv-download.ts';
+import { csvAgainstCli } from './cli-match.ts';
 
 
 test('free: kept runs through the link, gridlines, and the settling time at its closed form', async ({ page, log }) => {
@@ -46,6 +50,29 @@ test('free: kept runs through the link, gridlines, and the settling time at its 
   await page.click('[data-action="clear-runs"]');
   await expect(page.locator('[data-plot="x"] .ghost')).toHaveCount(0);
   expect((await settledQuery(page)).getAll('keep')).toEqual([]);
+});
+
+test('free: the exports carry the kept runs, each with its parameters', async ({ page, log }) => {
+  void log;
+  // Two kept runs from the link; the CSV has each run's series (the CLI's for its parameters, on the same grid) and
+  // all its parameters, the SVG of a plot their labels.
+  await openDemo(page, 'free', 't=0&zeta=1&keep=zeta:0.3&keep=');
+  await expect(page.locator('[data-plot="x"] .plot-footer .legend-label')).toHaveText(['run 1: ζ = 0.3', 'run 2: ζ = 0.05']);
+  await page.click('[data-action="export"]');
+  const { rows, meta } = await exportedCsv(page);
+  const param = (name: string, k: string): number => Number(Object.entries(meta).find(([m]) => m.replace(/ \[.*\]$/, '') === `${name}: ${k}`)?.[1]);
+  const runs: [string, Record<string, number>][] = [['run 1', { zeta: 0.3 }], ['run 2', { zeta: 0.05 }]];
+  for (const [name, p] of runs) {
+    for (const [k, v] of Object.entries({ m: 5, k: 200, x0: 0.05, v0: 0, tEnd: 5, ...p })) expect(param(name, k), `${name}: ${k}`).toBe(v);
+    const cols = rows[0].flatMap((hd, c) => (c === 0 || hd.startsWith(`${name}: `) || c >= rows[0].length - 2 ? [c] : []));
+    const own = rows.map((r, i) => cols.map((c) => (i === 0 ? r[c].replace(`${name}: `, '') : r[c])));
+    expect(own[0]).toEqual(['t [s]', 'x [m]', 'v [m/s]', 'KE [J]', 'PE [J]', 'Ediss [J]', 'Ein [J]', 'parameter', 'value']);
+    expect(await csvAgainstCli('free', p, own), name).toEqual([]);
+  }
+  expect(meta.zeta, 'the current run').toBe('1');
+  const svg = await saved(page, () => page.locator('[data-export="svg-x"]').click());
+  expect(svg.data.toString('utf8')).toContain('run 1: ζ = 0.3');
+  await page.locator('dialog[open] [data-action="close-dialog"]').click();
 });
 
 test.describe('phone', () => {
