@@ -4,6 +4,10 @@
  * value to 1e-8 of the run's largest KE on undamped, damped and forced runs. Each term comes from its own
  * formula (½ m v², the springs' ½ k δ², the integrated dashpot, friction and forcing powers), so a wrong or
  * missing term, a wrong sign or a wrong road or base velocity shows as drift far above 1e-8.
+ * The other demos hold the same bound beside their own code (tests/support/energy-balance.ts): the pendulum,
+ * damped and driven (pendulum/driven.test.ts), two-dof and three-dof, damped and with F0 > 0
+ * (shared/dof-chain-forced-definition.test.ts), the chain (models/uniform-chain-energy.test.ts); the coupled
+ * pendulums have no damping or forcing and keep E1 + E2 + Es (coupled-pendulums/definition.test.ts).
  */
 import { describe, expect, it } from 'vitest';
 import { demos } from './registry.ts';
