@@ -32,8 +32,8 @@ async function readCrosshair(page: Page, id: string, share: number): Promise<{ t
   }));
 }
 
-/** Views of one instant, not of the run: no kept run is drawn on them. */
-const INSTANT = ['energy-bars', 'shape', 'mode-energy'];
+/** Views of one instant, not of the run: no kept run is drawn on them (the energy bars; the chain's shape and energy per mode). */
+const instant = (id: string): string[] => ['energy-bars', ...(id === 'chain' ? ['shape', 'mode-energy'] : [])];
 
 for (const model of demos) {
   const changed = model.params.find((d): d is NumberParam => d.kind === 'number' && d.key !== 'tEnd' && !d.integer);
@@ -48,11 +48,11 @@ for (const model of demos) {
     // views of one instant (the energy bars, the chain's shape and energy per mode at the scrubber's time).
     for (const box of await page.locator('[data-panel] input[type="checkbox"][data-toggle]:not(:checked)').all()) await box.check();
     await afterFrames(page, 2);
-    const kinds = await page.evaluate((instant) => [...document.querySelectorAll<HTMLElement>('[data-plot], [data-panel-plot]')]
-      .filter((f) => !instant.includes(f.dataset.plot ?? '')).map((f) => ({
+    const kinds = await page.evaluate((skip) => [...document.querySelectorAll<HTMLElement>('[data-plot], [data-panel-plot]')]
+      .filter((f) => !skip.includes(f.dataset.plot ?? '')).map((f) => ({
         id: f.dataset.plot ?? `panel ${f.dataset.panelPlot}`, ghosts: f.querySelectorAll('.ghosts .ghost').length, footer: f.querySelector('.plot-footer .legend-label')?.textContent ?? null,
         time: !!f.closest('#plots') && !!f.querySelector('.plot-tools'),
-      })), INSTANT);
+      })), instant(model.id));
     expect(kinds.length).toBeGreaterThan(0);
     for (const k of kinds) {
       expect(k.ghosts, `${k.id}: ghost curves`).toBeGreaterThan(0);
