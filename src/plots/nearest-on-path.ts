@@ -11,3 +11,16 @@ export function nearestOnPath(xs: ArrayLike<number>, ys: ArrayLike<number>, px: 
   }
   return best;
 }
+
+/**
+ * Dragging a phase portrait's dot along its path (the shared phase plot's and any panel's own): the time of the
+ * path's sample nearest a screen point. `xs`, `ys` are the samples as drawn (the SVG's user units), `t` their
+ * times; null without a screen transform or a finite sample.
+ */
+export function timeNearOnPath(svg: SVGSVGElement, xs: ArrayLike<number>, ys: ArrayLike<number>, t: ArrayLike<number>, clientX: number, clientY: number): number | null {
+  const m = svg.getScreenCTM();
+  if (!m) return null;
+  const p = new DOMPoint(clientX, clientY).matrixTransform(m.inverse());
+  const i = nearestOnPath(xs, ys, p.x, p.y);
+  return i < 0 ? null : t[i];
+}

@@ -7,7 +7,7 @@ import type { PhasePlotSpec } from './plot-types.ts';
 import type { PlotData, PlotView } from './plot-view.ts';
 import { unitView, SI_UNITS } from '../core/display-units.ts';
 import { timeRows } from './table-rows.ts';
-import { nearestOnPath } from './nearest-on-path.ts';
+import { timeNearOnPath } from './nearest-on-path.ts';
 
 export function phasePlot(container: HTMLElement, spec: PhasePlotSpec): PlotView {
   const f = createPlotFrame(container, spec.title, spec.x, spec.y);
@@ -25,13 +25,10 @@ export function phasePlot(container: HTMLElement, spec: PhasePlotSpec): PlotView
       el: dot,
       // Dragging the dot along its path: the path's point nearest the pointer (in the SVG's units), and its time.
       timeNear(clientX, clientY) {
-        const m = f.svg.getScreenCTM();
-        if (!m || !last) return null;
-        const p = new DOMPoint(clientX, clientY).matrixTransform(m.inverse());
+        if (!last) return null;
         const xs = Array.from(last.sampled.values[spec.x.channel], (v) => f.x(v * fx));
         const ys = Array.from(last.sampled.values[spec.y.channel], (v) => f.y(v * fy));
-        const i = nearestOnPath(xs, ys, p.x, p.y);
-        return i < 0 ? null : last.sampled.t[i];
+        return timeNearOnPath(f.svg, xs, ys, last.sampled.t, clientX, clientY);
       },
     },
     update(data) {

@@ -36,3 +36,9 @@ export interface PlotView {
   /** A time-domain plot's data-table rows on a round step dt (s), from the solution itself. */
   tableRows?(dt: number): TableRows;
 }
+
+/**
+ * What the shell wires on a plot besides drawing it: its draggable markers, its phase dot, its time axis (scrub).
+ * A panel that draws plots of its own hands these over too (PanelInstance.plots), so they are wired the same way.
+ */
+export type PlotControls = Pick<PlotView, 'root' | 'handles' | 'dot' | 'timeAt'>;

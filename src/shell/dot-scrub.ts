@@ -5,7 +5,7 @@
  */
 import { formatValue } from '../core/format.ts';
 import { msg } from '../core/i18n/messages.ts';
-import type { PlotView } from '../plots/plot-view.ts';
+import type { PlotControls } from '../plots/plot-view.ts';
 import { KEY_STEPS } from './drag-handles.ts';
 
 export interface DotHost {
@@ -20,7 +20,7 @@ export interface DotHost {
 const SLIDER_STEPS = 2000;
 
 /** Wires every phase portrait's dot; returns the refresh of their ARIA values (call when t or the run changes). */
-export function installDotScrub(plots: readonly PlotView[], host: DotHost): () => void {
+export function installDotScrub(plots: readonly PlotControls[], host: DotHost): () => void {
   const dots: SVGGraphicsElement[] = [];
   for (const p of plots) {
     const el = p.dot?.el;

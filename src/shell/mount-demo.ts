@@ -186,15 +186,17 @@ export function mountDemo(view: AnyView): DemoHandle {
       writeState();
     },
   };
-  const refreshers = [stage, ...plots].map((v) => {
+  // The page's plots and the panels' own (forced's log plot, duffing's phase portrait): markers, dots, time axes.
+  const wired = [...plots, ...views.panels.flatMap((p) => p.plots ?? [])];
+  const refreshers = [stage, ...wired].map((v) => {
     const svg = 'svg' in v ? v.svg : v.root.querySelector('svg');
     return svg && v.handles?.length ? installDragHandles(svg, v.handles, model.params, dragHost) : () => {};
   });
   const refreshHandles = (): void => { for (const r of refreshers) r(); };
   const scrubTo = (nt: number): void => { clock.pause(); showTime(nt); showClock(); };
-  installPlotScrub(plots, scrubTo);
+  installPlotScrub(wired, scrubTo);
   installPlotCrosshair(plots);
-  const refreshDots = installDotScrub(plots, { t: () => solved.t, tEnd: () => solved.traj.tReached, seek: scrubTo });
+  const refreshDots = installDotScrub(wired, { t: () => solved.t, tEnd: () => solved.traj.tReached, seek: scrubTo });
   store.subscribe((_, changed) => {
     if (changed.has('params')) refreshHandles();
     if (changed.has('params') || changed.has('time')) refreshDots();

@@ -5,6 +5,7 @@
 import type { Derived, DerivedValues } from '../core/demo-model.ts';
 import type { Params } from '../core/param.ts';
 import type { Frame, Trajectory } from '../core/trajectory.ts';
+import type { PlotControls } from '../plots/plot-view.ts';
 
 export interface PanelApi<P extends Params = Params> {
   /** Change some parameters (validated and reconciled like any other change); returns the notices. */
@@ -20,6 +21,8 @@ export interface PanelApi<P extends Params = Params> {
 export interface PanelInstance<P extends Params = Params, D extends DerivedValues = DerivedValues> {
   update(p: P, d: Derived<D>, traj: Trajectory): void;
   frame?(f: Frame, p: P): void;
+  /** The panel's own plots whose markers, phase dot or time axis the shell wires like the page's plots. */
+  plots?: readonly PlotControls[];
 }
 
 export interface PanelSpec<P extends Params = Params, D extends DerivedValues = DerivedValues> {

@@ -5,7 +5,7 @@
  * keyboard twin, so the plot itself takes no focus. A phase portrait's dot is dragged the same way, along its
  * path: t goes to the path's point nearest the pointer (its keyboard twin is the dot itself, dot-scrub.ts).
  */
-import type { PlotView } from '../plots/plot-view.ts';
+import type { PlotControls } from '../plots/plot-view.ts';
 
 /** Pointer drags on `el` move t to `timeAt(e)` (null: not on the plot, the drag does not start). */
 function scrubOn(el: SVGElement, timeAt: (e: PointerEvent) => number | null, setTime: (t: number) => void, cls: string): void {
@@ -33,7 +33,7 @@ function scrubOn(el: SVGElement, timeAt: (e: PointerEvent) => number | null, set
   el.addEventListener('lostpointercapture', stop);
 }
 
-export function installPlotScrub(plots: readonly PlotView[], setTime: (t: number) => void): void {
+export function installPlotScrub(plots: readonly PlotControls[], setTime: (t: number) => void): void {
   for (const plot of plots) {
     const svg = plot.root.querySelector('svg');
     const timeAt = plot.timeAt?.bind(plot);

@@ -8,6 +8,7 @@ import type { PanelSpec } from '../../shell/panel.ts';
 import type { Trajectory } from '../../core/trajectory.ts';
 import { createPlotFrame, extent } from '../../plots/plot-frame.ts';
 import { linePath } from '../../plots/line-path.ts';
+import { timeNearOnPath } from '../../plots/nearest-on-path.ts';
 import { sampleTrajectory } from '../../plots/sampled.ts';
 import { formatValue } from '../../core/format.ts';
 import { h, uid } from '../../dom/html.ts';
@@ -60,8 +61,10 @@ export const phasePanel: PanelSpec<P, DuffingDemoDerived> = {
     el.append(note);
     const path = svgEl('path', { class: 'series', stroke: 'var(--series-1)', 'stroke-width': 1.25, fill: 'none' }, f.marks);
     const dotsG = svgEl('g', { class: 'duffing-poincare' }, f.marks);
-    const cursor = svgEl('circle', { r: 5, class: 'cursor-dot', fill: 'var(--series-1)' }, f.overlay);
-    let last: { traj: Trajectory; p: P; xs: Float64Array; vs: Float64Array; section: PoincareSection } | null = null;
+    // The dot is dragged along the path and focused for the arrow keys like the shared phase plot's (the shell
+    // wires it: src/shell/plot-scrub.ts, dot-scrub.ts).
+    const cursor = svgEl('circle', { r: 5, class: 'cursor-dot dot-scrub', fill: 'var(--series-1)' }, f.overlay);
+    let last: { traj: Trajectory; p: P; t: Float64Array; xs: Float64Array; vs: Float64Array; section: PoincareSection } | null = null;
     let dots: SVGCircleElement[] = [];
     let shownUpTo = -1;
     let t = 0;
@@ -108,11 +111,17 @@ export const phasePanel: PanelSpec<P, DuffingDemoDerived> = {
       cancelAnimationFrame(pending);
       pending = requestAnimationFrame(draw);
     }).observe(f.root);
+    const timeNear = (clientX: number, clientY: number): number | null => {
+      if (!last) return null;
+      const { t: ts, xs, vs } = last;
+      return timeNearOnPath(f.svg, Array.from(xs, (v) => f.x(v)), Array.from(vs, (v) => f.y(v)), ts, clientX, clientY);
+    };
     return {
+      plots: [{ root: f.root, dot: { el: cursor, timeNear } }],
       update(p, _d, traj) {
         recordRun(p, traj);
         const s = sampleTrajectory(traj, pathSamples(traj));
-        last = { traj, p, xs: s.values.x, vs: s.values.v, section: poincareSection(traj, p) };
+        last = { traj, p, t: s.t, xs: s.values.x, vs: s.values.v, section: poincareSection(traj, p) };
         draw();
       },
       frame(fr) {
