@@ -12,6 +12,7 @@ import type { PlotData, PlotView } from './plot-view.ts';
 import type { DragHandle } from '../dom/draggable.ts';
 import { unitView, SI_UNITS } from '../core/display-units.ts';
 import { ghostFooter, ghostPath } from './ghost-lines.ts';
+import { nearestOnPath } from './nearest-on-path.ts';
 
 /** The guide labels' row at the top of a plot, px. */
 const GUIDE_ROW = 16;
@@ -41,13 +42,19 @@ export function curvePlot(container: HTMLElement, spec: CurvePlotSpec): PlotView
   const knob = drag ? svgEl('circle', { class: 'marker-knob drag-handle', r: 10 }, f.overlay) : null;
   let params: PlotData['params'] = {};
   let derived: PlotData['derived'] = { values: {}, notes: [] };
-  let fx = 1;
+  let fx = 1, fy = 1;
   const value = drag?.value;
   const handles: DragHandle[] = drag && knob ? [{
     el: knob, name: drag.name, key: drag.key, also: drag.also, note: drag.note,
     value: value && ((p) => value(p, derived)),
-    // The value under the pointer on the axis as drawn now, keeping the grab's offset from the marker.
+    // The value under the pointer on the axis as drawn now, keeping the grab's offset from the marker; or, along
+    // a path, the value at the path's sample nearest the pointer.
     grab: (at) => {
+      if (drag.along) {
+        const path = drag.along(params, derived);
+        const xs = Array.from(path.x, (v) => f.x(v * fx)), ys = Array.from(path.y, (v) => f.y(v * fy));
+        return (pt) => { const i = nearestOnPath(xs, ys, pt.x, pt.y); return i < 0 ? Number.NaN : path.v[i]; };
+      }
       const off = at.x - Number(knob.getAttribute('cx'));
       return (pt) => { const x = f.x.invert(pt.x - off) / fx; return drag.fromX ? drag.fromX(x, params, derived) : x; };
     },
@@ -67,7 +74,7 @@ export function curvePlot(container: HTMLElement, spec: CurvePlotSpec): PlotView
       fx = ux.factor;
       params = data.params;
       derived = data.derived;
-      const fy = uy.factor;
+      fy = uy.factor;
       const xd0 = spec.xDomain?.(data.params);
       const yd0 = spec.yDomain?.(data.params);
       const xd: [number, number] = xd0 ? [xd0[0] * fx, xd0[1] * fx] : extent(every.flatMap((c) => Array.from(c.x, (v) => v * fx)), 0, logX);

@@ -66,7 +66,7 @@ export interface Marker {
 
 /**
  * The first marker of a curve plot that is not `fixed` can be dragged along the x axis to set `key` (its x is the key's value, or
- * gives it by `fromX`: td = x·Tn, the mode nearest q), with `also` set together; the shell wires it like a
+ * gives it by `fromX`: td = x·Tn, the mode nearest q), or along a path (`along`), with `also` set together; the shell wires it like a
  * scene's body (src/shell/drag-handles.ts). `value` is the key's value the marker shows where that is not the
  * key itself (the chain marks the mode with the most energy); `note` is added to its tooltip.
  */
@@ -77,6 +77,11 @@ export interface MarkerDrag<P extends Params = Params, D extends DerivedValues =
   fromX?: (x: number, p: P, d: Derived<D>) => number;
   value?: (p: P, d: Derived<D>) => number;
   note?: string;
+  /**
+   * A curve whose x is not the key (the Nyquist plot): the marker is dragged along the path (x, y) instead, the
+   * key taking `v` of the path's sample nearest the pointer on screen.
+   */
+  along?: (p: P, d: Derived<D>) => { x: ArrayLike<number>; y: ArrayLike<number>; v: ArrayLike<number> };
 }
 
 export interface CurvePlotSpec<P extends Params = Params, D extends DerivedValues = DerivedValues> {

@@ -74,6 +74,8 @@ export const extraPlotsPanel: PanelSpec<P, D> = {
         const p = q as P;
         return magnificationMarkers(p.r, p.zeta, p.excitation, logMRange(p.r, p.zeta, p.excitation)[1], true);
       },
+      // The current r's marker sets r, as on the linear plot.
+      markerDrag: { key: 'r', name: 'Marker' },
       xDomain: (q) => logRange((q as P).r),
       yDomain: (q) => { const p = q as P; return logMRange(p.r, p.zeta, p.excitation); },
     });
@@ -99,6 +101,8 @@ export const extraPlotsPanel: PanelSpec<P, D> = {
     }
     show();
     return {
+      // The shell wires the log plot's marker and the transient's time axis like the page's own plots.
+      plots: [transient, logM],
       update(p: P, d: Derived<D>, traj: Trajectory) {
         const sampled = sampleTrajectory(traj);
         const xt = new Float64Array(sampled.t.length);

@@ -95,12 +95,13 @@ export function magnificationMarkers(r: number, zeta: number, excitation: Excita
     out.push(M <= top ? { x: r, y: M, label: `M = ${formatValue(M, 3)}` } : { x: r, y: top, label: `↑ M = ${formatValue(M, 3)}` });
   }
   const peak = resonancePeak(zeta, excitation);
-  if (peak && peak.Mpeak <= top) out.push({ x: peak.rPeak, y: peak.Mpeak });
+  // The peak and the half-power points stay where they are: only the current r's marker is dragged.
+  if (peak && peak.Mpeak <= top) out.push({ x: peak.rPeak, y: peak.Mpeak, fixed: true });
   const hp = halfPowerPoints(zeta);
   const force = resonancePeak(zeta, 'force');
   if (hp && force && force.Mpeak / Math.SQRT2 <= top) {
     const half = force.Mpeak / Math.SQRT2;
-    out.push({ x: hp.lo, y: half }, log ? { x: hp.hi, y: half } : { x: hp.hi, y: half, label: 'half power' });
+    out.push({ x: hp.lo, y: half, fixed: true }, { x: hp.hi, y: half, fixed: true, ...(log ? {} : { label: 'half power' }) });
   }
   return out;
 }
@@ -114,8 +115,8 @@ export function magnificationTop(r: number, zeta: number, excitation: Excitation
   return 1.15 * Math.max(peak ?? 1, here ?? 0, 1);
 }
 
-/** The receptance k·X/F̂ = M e^(−iφ) (force curve) over r: Re and Im. */
-export function receptanceCurve(rMax: number, zeta: number, r: number): { re: number[]; im: number[] } {
+/** The receptance k·X/F̂ = M e^(−iφ) (force curve) over r: Re and Im at each r of the grid. */
+export function receptanceCurve(rMax: number, zeta: number, r: number): { r: number[]; re: number[]; im: number[] } {
   const rs = grid(Math.max(rMax, 10), zeta, r);
   const re: number[] = [], im: number[] = [];
   for (const x of rs) {
@@ -123,7 +124,7 @@ export function receptanceCurve(rMax: number, zeta: number, r: number): { re: nu
     re.push(M === null || ph === null ? NaN : M * Math.cos(ph));
     im.push(M === null || ph === null ? NaN : -M * Math.sin(ph));
   }
-  return { re, im };
+  return { r: rs, re, im };
 }
 
 /** The receptance at one r, or null at the undamped resonance. */

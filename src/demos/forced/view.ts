@@ -74,14 +74,16 @@ export const forcedView = defineView<P, D>({
       markers: (p) => {
         const out: Marker[] = [];
         const one = receptanceAt(1, p.zeta);
-        if (one && p.r !== 1) out.push({ x: one.re, y: one.im, label: 'r = 1' });
-        if (p.r !== 0) out.push({ x: 1, y: 0, label: 'r = 0' });
+        if (one && p.r !== 1) out.push({ x: one.re, y: one.im, label: 'r = 1', fixed: true });
+        if (p.r !== 0) out.push({ x: 1, y: 0, label: 'r = 0', fixed: true });
         const here = receptanceAt(p.r, p.zeta);
         if (here) out.push({ x: here.re, y: here.im, label: `r = ${formatValue(p.r, 3)}` });
         // Undamped next to resonance the point runs off along the real axis: only what is in the box is marked.
         const { x, y } = nyquistDomain(p.r, p.zeta);
         return out.filter((m) => m.x >= x[0] && m.x <= x[1] && m.y >= y[0] && m.y <= y[1]);
       },
+      // The current r's point moves along the curve: r becomes the r of the curve's point nearest the pointer.
+      markerDrag: { key: 'r', name: 'Marker', along: (p) => { const c = receptanceCurve(rRange(p.r)[1], p.zeta, p.r); return { x: c.re, y: c.im, v: c.r }; } },
       xDomain: (p) => nyquistDomain(p.r, p.zeta).x,
       yDomain: (p) => nyquistDomain(p.r, p.zeta).y,
     },

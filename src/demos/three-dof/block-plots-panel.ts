@@ -42,6 +42,8 @@ export const blockPlotsPanel: PanelSpec<P, ChainDerived> = {
     });
     show();
     return {
+      // Dragging along one of them scrubs t, as on the page's own time plots (the shell wires it).
+      plots,
       update(p: P, d: Derived<ChainDerived>, traj: Trajectory) {
         last = { params: p, derived: d, traj, sampled: sampleTrajectory(traj), units: SI_UNITS };
         redraw();
