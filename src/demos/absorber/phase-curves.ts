@@ -4,7 +4,7 @@
  * spec's `peaks`) marked with their r and height on the main-mass plot.
  */
 import type { Derived } from '../../core/demo-model.ts';
-import type { Curve, CurvePlotSpec, Marker } from '../../plots/plot-types.ts';
+import type { Curve, CurvePlotSpec, Marker, MarkerDrag } from '../../plots/plot-types.ts';
 import { formatValue } from '../../core/format.ts';
 import { absorberRGrid } from '../../models/absorber.ts';
 import { absorberPhaseLags } from '../../models/absorber-phase.ts';
@@ -22,7 +22,8 @@ function lagsAt(p: P, r: number): [number | null, number | null] {
   return [P1.at(-1) ?? null, P2.at(-1) ?? null];
 }
 
-export function phasePlot(rMax: number, guides: CurvePlotSpec<P, AbsorberDerived>['guides']): CurvePlotSpec<P, AbsorberDerived> {
+/** `markerDrag`: the Ω marker of the response plots, the same on the lags (the main mass's dot is dragged). */
+export function phasePlot(rMax: number, guides: CurvePlotSpec<P, AbsorberDerived>['guides'], markerDrag: MarkerDrag<P>): CurvePlotSpec<P, AbsorberDerived> {
   return {
     kind: 'curve', id: 'phase', title: 'Phase lags', x: { label: 'Ω/ωp', unit: '' }, y: { label: 'lag', unit: 'rad' },
     xDomain: () => [0, rMax],
@@ -36,6 +37,7 @@ export function phasePlot(rMax: number, guides: CurvePlotSpec<P, AbsorberDerived
       const [a, b] = lagsAt(p, r);
       return [...(a === null ? [] : [{ x: r, y: a, series: 0 }]), ...(b === null ? [] : [{ x: r, y: b, series: 1 }])];
     },
+    markerDrag,
     guides,
   };
 }
@@ -44,5 +46,5 @@ export function phasePlot(rMax: number, guides: CurvePlotSpec<P, AbsorberDerived
 export function peakMarkers(d: D): Marker[] {
   const pk = d.values.peaks;
   if (!pk) return [];
-  return pk.r.map((r, i) => ({ x: r, y: pk.X1[i], label: `peak ${formatValue(pk.X1[i], 3)} at r = ${formatValue(r, 3)}` }));
+  return pk.r.map((r, i) => ({ x: r, y: pk.X1[i], label: `peak ${formatValue(pk.X1[i], 3)} at r = ${formatValue(r, 3)}`, fixed: true }));
 }

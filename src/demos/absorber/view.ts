@@ -87,7 +87,7 @@ export const absorberView = defineView({
       markerDrag,
       guides,
     },
-    phasePlot(R_MAX, guides),
+    phasePlot(R_MAX, guides, markerDrag),
   ],
   panels: [tuningPanel],
 });
