@@ -53,7 +53,7 @@ export const absorberText: DemoText = {
     'The original\'s absorber-stiffness slider ran from 1 to 26 N/m, but the tuned value $k_2 = \\mu k_1$ was never below 40 N/m for its main system, so its absorber could never be tuned and never showed what an absorber does. Here $k_2$ goes up to 1000 N/m; the Tuned preset sets $k_2 = \\mu k_1$, the Untuned one keeps $k_2 = 1$ N/m from the original\'s range.',
     'The original\'s "response" curve held $\\Omega/\\omega_p$ fixed and swept $\\Omega/\\omega_a$: it varied the absorber\'s tuning at one forcing frequency, so it was not a frequency response. Here the curves are the steady amplitudes of both masses against $\\Omega/\\omega_p$ for the absorber you set, with the current $\\Omega$ marked.',
   ],
-  drag: 'Drag the Ω marker along either response curve to set the excitation frequency, or drag along the time plot to move the time. The masses start from rest, so they cannot be dragged.',
+  drag: 'Drag the Ω marker along a response or phase curve to set the excitation frequency, or drag along the time plot to move the time. The masses start from rest, so they cannot be dragged.',
   tryThis: [
     {
       text: 'The absorber is tuned to the forcing: ωa = Ω = ωp. Predict: does the main mass stand still? Play, then compare x₁ with the marker on the main-mass curve. What is left, and why does it not die out?',

@@ -55,7 +55,7 @@ export const duffingText: DemoText = {
   differences: [
     'Not in the original 2012 set: added here to show what no linear demo can, an amplitude-dependent resonance whose curve leans over, with its unstable branch, the jumps and hysteresis of a slow sweep up and down, the softening barrier, and a Poincaré section.',
   ],
-  drag: 'Drag the block to set x₀, the Ω marker along the amplitude curve to set the forcing frequency, or along a time plot to move the time. Focused, each moves with the arrow keys.',
+  drag: 'Drag the block to set x₀, the Ω marker along the amplitude curve to set the forcing frequency, the phase portrait\'s dot along its path, or along a time plot to move the time. Focused, each moves with the arrow keys.',
   tryThis: [
     {
       text: 'A hardening spring, swept up from Ω to Ω₂ over 60 s from rest. Before you play: on the amplitude plot, find where the upper branch ends, and predict the Ω at which the swept amplitude will drop. Then swap Ω and Ω₂ (sweep down): predict where it jumps up, and check.',

@@ -54,7 +54,7 @@ export const forcedText: DemoText = {
   differences: [
     'Not in the original 2012 set: it adds the harmonically forced oscillator, with its resonance, magnification and phase curves, the half-power bandwidth, the Nyquist plot of the receptance, the rotating unbalance and the force reaching the floor.',
   ],
-  drag: 'Drag the block to set x₀, the marker on the magnification or phase curve to set r, or along a time plot to move the time. Focused, each moves with the arrow keys.',
+  drag: 'Drag the block to set x₀, the r marker on the magnification, phase or log-axes curve (or along the Nyquist curve) to set r, or along a time plot to move the time. Focused, each moves with the arrow keys.',
   tryThis: [
     {
       text: 'With ζ = 0.05, predict Q = 1/(2ζ). Now measure it: move r until M falls to Mpeak/√2 on each side of the peak (the marked half-power points), and compute ωn/(Ω₊ − Ω₋). Compare with the bandwidth readout.',

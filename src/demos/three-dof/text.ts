@@ -24,7 +24,7 @@ export const threeDofText: DemoText = {
     'The original had no damping; here $c_1$, $c_2$, $c_3$ can be set (they default to 0). The natural frequencies, mode shapes, "start in mode r" buttons and initial velocities are new.',
     'New here: a harmonic force on any block, its frequency response with resonances and antiresonances, the damped modes\' ζ and ωd, the modal coordinates η(t), the energy balance (CLI and exports), and, as in the original, one plot per block (a toggle).',
   ],
-  drag: 'Drag any block to set its start (x₁₀, x₂₀, x₃₀), or drag along a time plot to move the time. A focused block moves with the arrow keys.',
+  drag: 'Drag any block to set its start (x₁₀, x₂₀, x₃₀), the Ω marker along the receptance (with a force) to set the forcing frequency, or drag along a time plot to move the time. Focused, each moves with the arrow keys.',
   tryThis: [
     { text: 'This start is mode 2. Predict which block moves least, and whether blocks 1 and 3 move together or against each other. Then play.', params: { x10: 0.1, x20: 0.0445, x30: -0.0802, v10: 0, v20: 0, v30: 0 } },
     { text: 'Push only block 2, the one the original never showed. Which modes does this start excite (see the energy column)?', params: { x10: 0, x20: 0.1, x30: 0, v10: 0, v20: 0, v30: 0 } },

@@ -25,7 +25,7 @@ export const twoDofText: DemoText = {
     'The natural frequencies, the mode shapes and a "start in mode r" button are new; the original showed only the time histories. Initial velocities are parameters too.',
     'New here: a harmonic force on either block, its frequency response with resonances and antiresonances, the damped modes\' ζ and ωd, the modal coordinates η(t), and the energy balance (in the CLI and the exports).',
   ],
-  drag: 'Drag either block to set its start (x₁₀, x₂₀), or drag along a time plot to move the time. A focused block moves with the arrow keys.',
+  drag: 'Drag either block to set its start (x₁₀, x₂₀), the Ω marker along the receptance (with a force) to set the forcing frequency, or drag along a time plot to move the time. Focused, each moves with the arrow keys.',
   tryThis: [
     { text: 'Only block 1 is pushed. Predict: will the motion ever repeat exactly? Look at the energy column of the mode table: this start mixes both modes, and ω₂/ω₁ = 2.618… is not a ratio of whole numbers.', params: { x10: 0.1, x20: 0, v10: 0, v20: 0, c1: 0, c2: 0 } },
     { text: 'This start is mode 1 (x₁₀ : x₂₀ = 0.618 : 1). Predict the ratio x₁/x₂ at t = 7 s, then scrub there and read the plot. Try "Start in mode 2" as well.', params: { x10: 0.0618, x20: 0.1, v10: 0, v20: 0, c1: 0, c2: 0 } },
