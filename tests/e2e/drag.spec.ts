@@ -4,10 +4,14 @@
  * bar for a block, the pivot for a bob), checked against `vibrationLab.state()`, the URL and the handle's ARIA
  * value; the release plays from t = 0; arrow keys move it by one step (Shift: ten); a touch drag on a 390×844
  * phone does the same and does not scroll the page; a locked key's body does not move. Demos that start from
- * rest say so on their bodies. Over http; one drag from disk (file://) at the end.
+ * rest say so on their bodies. In the same load, the page's plots (plot-drags.ts): its draggable curve markers
+ * are exactly the listed ones, the first is dragged by mouse and stepped by keys, and on the phone another by
+ * touch, each setting its key to the value under the pointer; each phase portrait's dot is dragged
+ * along its path (mouse, then touch) and stepped by keys. Over http; one drag of each kind from disk (file://).
  */
 import type { Locator, Page } from '@playwright/test';
 import { test, expect, openDemo, settledQuery } from './fixtures.ts';
+import { PHASE_DOTS, PLOT_MARKERS, centre, dragDot, dragMarker, expectKnobs, keyDot, keyMarker, state, touchSwipe, type Pt } from './plot-drags.ts';
 import { demos } from '../../src/demos/registry.ts';
 import type { NumberParam } from '../../src/core/param.ts';
 
@@ -32,13 +36,6 @@ const BODIES: Readonly<Record<string, Body[]>> = {
 const DRAGGED: Readonly<Record<string, number[]>> = { chain: [0, 3, 7] };
 /** Demos whose bodies start from rest: they say so (a tooltip and the not-allowed cursor). */
 const AT_REST = new Set(['pulse', 'quarter-car', 'absorber']);
-
-type Pt = { x: number; y: number };
-
-async function centre(l: Locator): Promise<Pt> {
-  const b = (await l.boundingBox())!;
-  return { x: b.x + b.width / 2, y: b.y + b.height / 2 };
-}
 
 /** Metres per screen px of the drawing now, from its scale bar ("── 2 cm") and the SVG's screen transform. */
 function metresPerPx(page: Page): Promise<number> {
@@ -76,10 +73,6 @@ async function plan(page: Page, handle: Locator, body: Body, from: Pt, start: nu
   // Within the room a body has in its drawing (a chain mass moves about 14 px).
   const dx = start > 0 ? -10 : 10;
   return { to: { x: from.x + dx, y: from.y + dy }, expected: start + dx * (await metresPerPx(page)) };
-}
-
-async function state(page: Page): Promise<{ params: Record<string, number | string>; t: number; playing: boolean; frame: Record<string, number> }> {
-  return page.evaluate(() => window.vibrationLab!.state() as never);
 }
 
 /** Pause at t = 0, so each body shows its start. */
@@ -136,14 +129,7 @@ async function touchDrag(page: Page, handle: Locator, body: Body, step: number):
   const start = (await state(page)).frame[body.channel];
   const { to, expected } = await plan(page, handle, body, from, start, -60);
   const scrolled = await page.evaluate(() => scrollY);
-  const cdp = await page.context().newCDPSession(page);
-  await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x: from.x, y: from.y }] });
-  for (let i = 1; i <= 6; i++) {
-    const f = i / 6;
-    await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x: from.x + (to.x - from.x) * f, y: from.y + (to.y - from.y) * f }] });
-  }
-  await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
-  await cdp.detach();
+  await touchSwipe(page, from, to);
   await expectSet(page, handle, body, expected, step, 'touch drag');
   expect(await page.evaluate(() => scrollY), 'the page did not scroll').toBe(scrolled);
 }
@@ -172,41 +158,77 @@ test.beforeEach(({ baseURL }, info) => {
   test.skip(disk !== info.title.startsWith('from disk'), 'the generated drags run over http, one from disk');
 });
 
+const stepOf = (model: (typeof demos)[number], key: string): number => (model.params.find((p) => p.key === key) as NumberParam).step ?? 1;
+
+/** Desktop: the page's knobs are the listed ones; the first is dragged by mouse and stepped by keys; each dot too. */
+async function plotsOnDesktop(page: Page, model: (typeof demos)[number]): Promise<void> {
+  await expectKnobs(page, model.id);
+  const first = PLOT_MARKERS[model.id]?.markers[0];
+  if (first) {
+    await dragMarker(page, first, stepOf(model, first.key), false);
+    await keyMarker(page, first, stepOf(model, first.key));
+  }
+  const dots = page.locator('.dot-scrub[role="slider"]');
+  await expect(dots).toHaveCount(PHASE_DOTS[model.id] ?? 0);
+  for (const dot of await dots.all()) {
+    await dragDot(page, dot, 0.3, false);
+    await keyDot(page, dot);
+  }
+}
+
+/** On the phone (390×844): a knob (the last listed, or the listed ones) and every dot by touch, the page not scrolling. */
+async function plotsOnPhone(page: Page, model: (typeof demos)[number]): Promise<void> {
+  const spec = PLOT_MARKERS[model.id];
+  const touched = spec ? spec.markers.filter((m) => (spec.touch ?? [spec.markers.at(-1)!.plot]).includes(m.plot)) : [];
+  for (const m of touched) await dragMarker(page, m, stepOf(model, m.key), true);
+  for (const dot of await page.locator('.dot-scrub[role="slider"]').all()) await dragDot(page, dot, 0.6, true);
+}
+
 for (const model of demos) {
   const bodies = BODIES[model.id];
+  const plots = PLOT_MARKERS[model.id];
   // Several bodies with keys of their own: the last one's key is locked for the whole load (free checks a lone body).
   const lockLast = !!bodies && bodies.length > 1 && !bodies.at(-1)!.also;
-  const title = !bodies ? (AT_REST.has(model.id) ? 'its bodies say they start from rest' : 'nothing to drag')
-    : `drag, keys and touch set the start${lockLast ? '; a locked body stays' : ''}`;
+  const title = (!bodies ? (AT_REST.has(model.id) ? 'its bodies say they start from rest' : 'nothing in the drawing to drag')
+    : `drag, keys and touch set the start${lockLast ? '; a locked body stays' : ''}`)
+    + (plots ? `; its curve markers (${plots.markers.map((m) => m.plot).join(', ')}) set ${plots.markers[0].key} by mouse, keys and touch` : '')
+    + (PHASE_DOTS[model.id] ? '; its phase dot drags along its path' : '');
   test(`${model.id}: ${title}`, async ({ page, log }) => {
     void log;
+    // One load checks the bodies, the curve markers and the phase dots (a load per part would cost more in all).
+    test.slow(!!plots || !!PHASE_DOTS[model.id], 'bodies, markers and dots in one page load');
     const handles = page.locator('#scene [role="slider"]').filter({ visible: true });
+    const query = ['t=0', plots?.query, lockLast ? `lock=${bodies.at(-1)!.key}` : ''].filter(Boolean).join('&');
+    await openDemo(page, model.id, query);
     if (!bodies) {
-      await openDemo(page, model.id);
       await expect(handles).toHaveCount(0);
       const still = page.locator('#scene .drag-none');
-      if (!AT_REST.has(model.id)) return expect(still).toHaveCount(0);
-      expect(await still.count()).toBeGreaterThan(0);
+      if (!AT_REST.has(model.id)) await expect(still).toHaveCount(0);
+      else expect(await still.count()).toBeGreaterThan(0);
       for (const el of await still.all()) {
         expect(await el.evaluate((e) => e.querySelector('title')?.textContent ?? '')).toContain('rest');
         expect(await el.evaluate((e) => getComputedStyle(e).cursor)).toBe('not-allowed');
       }
+      await page.emulateMedia({ reducedMotion: 'reduce' });
+      await plotsOnDesktop(page, model);
+      await page.setViewportSize({ width: 390, height: 844 });
+      await plotsOnPhone(page, model);
       return;
     }
-    await openDemo(page, model.id, `t=0${lockLast ? `&lock=${bodies.at(-1)!.key}` : ''}`);
     await expect(handles).toHaveCount(bodies.length);
     const free = lockLast ? bodies.slice(0, -1) : bodies;
     for (const [i, body] of bodies.entries()) await expect(handles.nth(i)).toHaveAttribute('data-key', body.key);
     // Every body by mouse (the first release plays, then reduced motion keeps t = 0), the first by keys.
-    const stepOf = (b: Body): number => (model.params.find((p) => p.key === b.key) as NumberParam).step ?? 1;
     for (const [n, i] of (DRAGGED[model.id] ?? free.map((_, k) => k)).entries()) {
-      await mouseDrag(page, handles.nth(i), free[i], stepOf(free[i]), n > 0);
+      await mouseDrag(page, handles.nth(i), free[i], stepOf(model, free[i].key), n > 0);
       if (n === 0) await page.emulateMedia({ reducedMotion: 'reduce' });
     }
-    await keyMoves(page, handles.first(), free[0], stepOf(free[0]));
+    await keyMoves(page, handles.first(), free[0], stepOf(model, free[0].key));
     if (lockLast) await lockedStays(page, handles.last(), bodies.at(-1)!);
+    await plotsOnDesktop(page, model);
     await page.setViewportSize({ width: 390, height: 844 });
-    await touchDrag(page, handles.first(), free[0], stepOf(free[0]));
+    await touchDrag(page, handles.first(), free[0], stepOf(model, free[0].key));
+    await plotsOnPhone(page, model);
   });
 }
 
@@ -223,36 +245,9 @@ test('from disk: dragging the block sets x0', async ({ page, log }) => {
   await mouseDrag(page, h, block('x0', 'x'), 0.001);
 });
 
-test('free: the phase dot drags along its path and steps with the keys; a horizontal drag along the x(t) plot scrubs t, and the cursor follows the pointer', async ({ page, log }) => {
+test('free: a horizontal drag along the x(t) plot scrubs t, and the cursor follows the pointer; on a phone a vertical swipe still scrolls', async ({ page, log }) => {
   void log;
   await openDemo(page, 'free');
-  // The dot, dragged to a point of the drawn path (the SVG's own geometry), goes there: t is that point's time.
-  const dot = page.locator('[data-plot="phase"] .cursor-dot');
-  await dot.scrollIntoViewIfNeeded();
-  const target = await page.locator('[data-plot="phase"] path.series').evaluate((el) => {
-    const path = el as SVGPathElement, m = path.getScreenCTM()!;
-    const p = path.getPointAtLength(0.3 * path.getTotalLength());
-    return { x: m.a * p.x + m.c * p.y + m.e, y: m.b * p.x + m.d * p.y + m.f };
-  });
-  expect(await dot.evaluate((el) => getComputedStyle(el).cursor)).toBe('grab');
-  const d0 = await centre(dot);
-  await page.mouse.move(d0.x, d0.y);
-  await page.mouse.down();
-  await page.mouse.move(target.x, target.y, { steps: 4 });
-  await page.mouse.up();
-  const sd = await state(page);
-  expect(sd.playing).toBe(false);
-  expect(sd.t).toBeGreaterThan(0);
-  const d1 = await centre(dot);
-  expect(Math.hypot(d1.x - target.x, d1.y - target.y), 'the dot is where the pointer let go, on its path').toBeLessThan(3);
-  expect(Number((await settledQuery(page)).get('t'))).toBeCloseTo(sd.t, 2);
-  await expect(dot).toHaveAttribute('aria-valuenow', String(sd.t));
-  // Its keyboard twin: one step of the time slider (tEnd/2000), Shift ten.
-  await dot.focus();
-  await page.keyboard.press('ArrowRight');
-  expect((await state(page)).t).toBeCloseTo(sd.t + 5 / 2000, 9);
-  await page.keyboard.press('Shift+ArrowLeft');
-  expect((await state(page)).t).toBeCloseTo(sd.t + 5 / 2000 - 50 / 2000, 9);
   const box = (await page.locator('[data-plot="x"] svg').first().boundingBox())!;
   const y = box.y + box.height / 2, x1 = box.x + box.width * 0.7;
   await page.mouse.move(box.x + box.width * 0.3, y);
@@ -270,12 +265,7 @@ test('free: the phase dot drags along its path and steps with the keys; a horizo
   const plot = page.locator('[data-plot="x"] svg').first();
   await plot.scrollIntoViewIfNeeded();
   const b = (await plot.boundingBox())!;
-  const cdp = await page.context().newCDPSession(page);
-  const swipe = async (from: Pt, to: Pt): Promise<void> => {
-    await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [from] });
-    for (let i = 1; i <= 6; i++) await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x: from.x + ((to.x - from.x) * i) / 6, y: from.y + ((to.y - from.y) * i) / 6 }] });
-    await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
-  };
+  const swipe = (from: Pt, to: Pt): Promise<void> => touchSwipe(page, from, to);
   const t0 = (await state(page)).t, mid = b.y + b.height / 2;
   await swipe({ x: b.x + b.width * 0.6, y: mid }, { x: b.x + b.width * 0.3, y: mid });
   expect((await state(page)).t).toBeLessThan(t0);
@@ -283,110 +273,6 @@ test('free: the phase dot drags along its path and steps with the keys; a horizo
   await swipe({ x: b.x + b.width * 0.5, y: mid + 20 }, { x: b.x + b.width * 0.5, y: mid - 80 });
   await expect.poll(() => page.evaluate(() => scrollY)).toBeGreaterThan(top);
 });
-
-// The markers of the curve plots that set a key: dragged along the x axis, the marker follows the pointer.
-const MARKERS: readonly { id: string; plot: string; key: string; also?: Record<string, number>; query?: string }[] = [
-  { id: 'base', plot: 'tr', key: 'r' }, { id: 'forced', plot: 'M', key: 'r' }, { id: 'pendulum', plot: 'period', key: 'theta0', also: { omega0: 0 } },
-  { id: 'two-dof', plot: 'frf', key: 'Omega', query: 't=0&F0=5' }, { id: 'three-dof', plot: 'frf', key: 'Omega', query: 't=0&F0=5&forceOn=2' },
-];
-for (const m of MARKERS) {
-  test(`${m.id}: dragging the ${m.plot} plot's marker sets ${m.key}`, async ({ page, log }) => {
-    void log;
-    await openDemo(page, m.id, m.query ?? 't=0&omega0=0.5');
-    await page.emulateMedia({ reducedMotion: 'reduce' });
-    const knob = page.locator(`[data-plot="${m.plot}"] .marker-knob`);
-    await knob.scrollIntoViewIfNeeded();
-    const before = (await state(page)).params[m.key] as number;
-    const from = await centre(knob);
-    await page.mouse.move(from.x, from.y);
-    await page.mouse.down();
-    await page.mouse.move(from.x + 30, from.y + 10, { steps: 3 });
-    await page.mouse.up();
-    const s = await state(page);
-    expect(s.params[m.key] as number).toBeGreaterThan(before);
-    for (const [k, v] of Object.entries(m.also ?? {})) expect(s.params[k]).toBe(v);
-    expect(Number((await settledQuery(page)).get(m.key))).toBe(s.params[m.key]);
-    await expect(knob).toHaveAttribute('aria-valuenow', String(s.params[m.key]));
-    // Redrawn at the new value: the marker is where the pointer let go (within a step on the axis).
-    expect(Math.abs((await centre(knob)).x - (from.x + 30))).toBeLessThan(4);
-    await knob.focus();
-    await page.keyboard.press('ArrowLeft');
-    expect((await state(page)).params[m.key]).toBeLessThan(s.params[m.key] as number);
-  });
-}
-
-/**
- * The value under a screen x on a plot's x axis, read off two of its labelled ticks (linear, or log when the
- * axis is), and its change per px there: independent of the plot's code, as a student reads the axis.
- */
-async function xAxis(page: Page, plot: string, log: boolean): Promise<{ at(sx: number): number; perPx(sx: number): number }> {
-  const ticks = await page.locator(`[data-plot="${plot}"] .axis-x .tick`).evaluateAll((gs) => gs.map((g) => {
-    const r = g.querySelector('line')!.getBoundingClientRect();
-    return { sx: r.x + r.width / 2, v: Number((g.textContent ?? '').replace('−', '-')) };
-  }));
-  const ok = ticks.filter((t) => t.v !== 0 && Number.isFinite(t.v) && (!log || t.v > 0)).concat(log ? [] : ticks.filter((t) => t.v === 0));
-  ok.sort((a, b) => a.sx - b.sx);
-  const [a, b] = [ok[0], ok[ok.length - 1]];
-  const g = log ? Math.log : (v: number): number => v;
-  const gi = log ? Math.exp : (v: number): number => v;
-  const at = (sx: number): number => gi(g(a.v) + ((sx - a.sx) * (g(b.v) - g(a.v))) / (b.sx - a.sx));
-  return { at, perPx: (sx) => Math.abs(at(sx + 0.5) - at(sx - 0.5)) };
-}
-
-type St = Awaited<ReturnType<typeof state>> & { derived: { values: Record<string, number | number[] | null> } };
-/** The markers added last: the key each sets and the key's value for an x on the plot's axis (the spec's relation). */
-const NEW_MARKERS: readonly { id: string; plot: string; key: string; log?: boolean; query?: string; also?: Record<string, string>; value(x: number, s: St): number }[] = [
-  // td = (td/Tn)·Tn, Tn from the page's derived values (m = 20 kg: Tn ≈ 2 s, so td/Tn is not td).
-  { id: 'pulse', plot: 'spectrum', key: 'td', log: true, query: 'm=20', value: (x, s) => x * (s.derived.values.Tn as number) },
-  // Ω = (Ω/ωp)·ωp with ωp = √(k1/m1).
-  { id: 'absorber', plot: 'frf1', key: 'Omega', value: (x, s) => x * Math.sqrt((s.params.k1 as number) / (s.params.m1 as number)) },
-  { id: 'quarter-car', plot: 'frf', key: 'Omega', log: true, query: 'road=sine', value: (x) => x },
-  { id: 'duffing', plot: 'amplitude', key: 'Omega', value: (x) => x },
-];
-
-/** Press the marker's knob at its centre, move `dx` px along the axis, release; returns where it let go. */
-async function dragKnob(page: Page, knob: Locator, dx: number): Promise<Pt> {
-  const from = await centre(knob);
-  await page.mouse.move(from.x, from.y);
-  await page.mouse.down();
-  await page.mouse.move(from.x + dx, from.y, { steps: 4 });
-  await page.mouse.up();
-  return { x: from.x + dx, y: from.y };
-}
-
-/** The key is what the axis says is under the release point (within half a step and a px), in state, URL and ARIA. */
-async function expectUnder(page: Page, knob: Locator, m: { plot: string; key: string; log?: boolean; value(x: number, s: St): number }, to: Pt, step: number): Promise<number> {
-  const s = (await page.evaluate(() => window.vibrationLab!.state())) as unknown as St;
-  const ax = await xAxis(page, m.plot, !!m.log);
-  const expected = m.value(ax.at(to.x), s);
-  const tol = step / 2 + Math.abs(m.value(ax.at(to.x) + ax.perPx(to.x), s) - expected) * 1.5 + 1e-9;
-  const v = s.params[m.key] as number;
-  expect(Math.abs(v - expected), `${m.key} = ${v}, the axis says ${expected} under the pointer`).toBeLessThanOrEqual(tol);
-  expect(Number((await settledQuery(page)).get(m.key)), 'URL').toBe(v);
-  await expect(knob).toHaveAttribute('aria-valuenow', String(v));
-  return v;
-}
-
-for (const m of NEW_MARKERS) {
-  test(`${m.id}: the ${m.plot} marker sets ${m.key} to the value under the pointer; its keyboard twin steps it`, async ({ page, log }) => {
-    void log;
-    await openDemo(page, m.id, `t=0${m.query ? `&${m.query}` : ''}`);
-    await page.emulateMedia({ reducedMotion: 'reduce' });
-    const model = demos.find((d) => d.id === m.id)!;
-    const step = (model.params.find((p) => p.key === m.key) as NumberParam).step ?? 1;
-    const knob = page.locator(`[data-plot="${m.plot}"] .marker-knob`);
-    await knob.scrollIntoViewIfNeeded();
-    await expect(knob).toHaveAttribute('data-key', m.key);
-    expect(await knob.evaluate((el) => el.querySelector('title')?.textContent ?? '')).toContain(`Drag to set`);
-    expect(await knob.evaluate((el) => getComputedStyle(el).cursor)).toBe('grab');
-    const before = (await state(page)).params[m.key] as number;
-    const v = await expectUnder(page, knob, m, await dragKnob(page, knob, 50), step);
-    expect(v).toBeGreaterThan(before);
-    await knob.focus();
-    await page.keyboard.press('ArrowLeft');
-    expect(Math.abs(((await state(page)).params[m.key] as number) - (v - step))).toBeLessThan(step * 1e-6);
-  });
-}
 
 test('chain (transverse, N = 40): a bead drag sets the mass-alone start, and the dispersion marker starts the mode under the pointer', async ({ page, log }) => {
   void log;
@@ -406,25 +292,13 @@ test('chain (transverse, N = 40): a bead drag sets the mass-alone start, and the
   await page.mouse.up();
   await expectSet(page, bead, { key: 'amp', channel: 'x10', also: { init: 'mass', j: 10 } }, start + 20 * mpp, 0.001, 'bead drag');
   // The mode marker: r is the mode whose q_r is nearest the q under the pointer (q_r from the page's derived values).
-  const knob = page.locator('[data-plot="dispersion"] .marker-knob');
-  await knob.scrollIntoViewIfNeeded();
-  const near = (q: number, s: St): number => {
-    const qs = s.derived.values.q as number[];
-    return qs.reduce((best, v, i) => (Math.abs(v - q) < Math.abs(qs[best] - q) ? i : best), 0) + 1;
-  };
-  const before = Number(await knob.getAttribute('aria-valuenow'));
-  const r = await expectUnder(page, knob, { plot: 'dispersion', key: 'r', value: near }, await dragKnob(page, knob, -70), 1);
-  expect((await state(page)).params.init).toBe('mode');
-  expect(r).toBeLessThan(before);
-  await knob.focus();
-  await page.keyboard.press('ArrowLeft');
-  expect((await state(page)).params.r).toBe(r - 1);
+  // With 40 modes q_r are π/41 apart: the mode set is the one under the pointer, not a neighbour.
+  await dragMarker(page, PLOT_MARKERS.chain.markers[0], 1, false);
+  await keyMarker(page, PLOT_MARKERS.chain.markers[0], 1);
 });
 
 test('from disk: dragging the shock spectrum marker sets td', async ({ page, log }) => {
   void log;
   await openDemo(page, 'pulse');
-  const knob = page.locator('[data-plot="spectrum"] .marker-knob');
-  await knob.scrollIntoViewIfNeeded();
-  await expectUnder(page, knob, NEW_MARKERS[0], await dragKnob(page, knob, 40), 0.01);
+  await dragMarker(page, PLOT_MARKERS.pulse.markers[0], 0.01, false);
 });
