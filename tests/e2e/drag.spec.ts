@@ -7,7 +7,7 @@
  * rest say so on their bodies. In the same load, the page's plots (plot-drags.ts): its draggable curve markers
  * are exactly the listed ones, the first is dragged by mouse and stepped by keys, and on the phone another by
  * touch, each setting its key to the value under the pointer; each phase portrait's dot is dragged
- * along its path (mouse, then touch) and stepped by keys. Over http; one drag of each kind from disk (file://).
+ * along its path (mouse, then touch) and stepped by keys. Over http; a body drag and a marker drag from disk (file://).
  */
 import type { Locator, Page } from '@playwright/test';
 import { test, expect, openDemo, settledQuery } from './fixtures.ts';
