@@ -6,6 +6,7 @@ import type { Derived, DerivedValues } from '../core/demo-model.ts';
 import type { Params } from '../core/param.ts';
 import type { Frame, Trajectory } from '../core/trajectory.ts';
 import type { Ghost } from '../plots/ghost-lines.ts';
+import type { PlotControls } from '../plots/plot-view.ts';
 
 export interface PanelApi<P extends Params = Params> {
   /** Change some parameters (validated and reconciled like any other change); returns the notices. */
@@ -26,6 +27,8 @@ export interface PanelInstance<P extends Params = Params, D extends DerivedValue
    * parameters, after every solve and whenever they change (sameGhosts in ghost-lines.ts tells a redraw is due).
    */
   ghosts?(ghosts: readonly Ghost[]): void;
+  /** The panel's own plots whose markers, phase dot or time axis the shell wires like the page's plots. */
+  plots?: readonly PlotControls[];
 }
 
 export interface PanelSpec<P extends Params = Params, D extends DerivedValues = DerivedValues> {

@@ -85,6 +85,8 @@ export const extraPlotsPanel: PanelSpec<P, D> = {
         const p = q as P;
         return magnificationMarkers(p.r, p.zeta, p.excitation, logMRange(p.r, p.zeta, p.excitation)[1], true);
       },
+      // The current r's marker sets r, as on the linear plot.
+      markerDrag: { key: 'r', name: 'Marker' },
       xDomain: (q) => logRange((q as P).r),
       yDomain: (q) => { const p = q as P; return logMRange(p.r, p.zeta, p.excitation); },
     });
@@ -111,6 +113,8 @@ export const extraPlotsPanel: PanelSpec<P, D> = {
     }
     show();
     return {
+      // The shell wires the log plot's marker and the transient's time axis like the page's own plots.
+      plots: [transient, logM],
       update(p: P, d: Derived<D>, traj: Trajectory) {
         last = { params: p, derived: d, traj, sampled: withTransient(sampleTrajectory(traj)), units: SI_UNITS, ghosts: kept };
         redraw();
