@@ -40,7 +40,7 @@ export default defineConfig({
     { name: 'http', use: { baseURL: `http://127.0.0.1:${HTTP_PORT}${SUB_PATH}` } },
     {
       name: 'file',
-      testMatch: ['product.spec.ts', 'pages-match-registry.spec.ts', 'drag.spec.ts', 'kept-link.spec.ts'],
+      testMatch: ['product.spec.ts', 'pages-match-registry.spec.ts', 'drag.spec.ts', 'kept-link.spec.ts', 'deferred.spec.ts'],
       use: { baseURL: pathToFileURL(resolve(DIST)).href + '/' },
     },
   ],

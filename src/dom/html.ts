@@ -13,9 +13,12 @@ export function h<K extends keyof HTMLElementTagNameMap>(tag: K, attrs: Attrs = 
   return el;
 }
 
-let counter = 0;
-/** A page-unique id for label/aria wiring. */
+/**
+ * A page-unique id for label/aria wiring. The counter lives on the window, not in this module: the deferred
+ * tools' script (src/shell/deferred.ts) has its own copy of this module, and its ids must not repeat the page's.
+ */
 export function uid(prefix: string): string {
-  counter += 1;
-  return `${prefix}-${counter}`;
+  const w = window as Window & { vlUidCounter?: number };
+  w.vlUidCounter = (w.vlUidCounter ?? 0) + 1;
+  return `${prefix}-${w.vlUidCounter}`;
 }

@@ -1,7 +1,8 @@
 /**
  * Channels against time, with a cursor (line and dots) at the scrubber time, the kept runs faded underneath, a
  * crosshair readout at any time, and the reading tools under the plot: peaks and the log decrement, settling
- * time, the envelope and a measured period where the demo's spec offers them.
+ * time, the envelope and a measured period where the demo's spec offers them. The peaks, settling and crosshair
+ * come from the caller's ReadingKit (src/plots/reading-kit.ts: the shell's defers them).
  */
 import { createPlotFrame, extent } from './plot-frame.ts';
 import { linePath } from './line-path.ts';
@@ -11,16 +12,14 @@ import type { TimePlotSpec } from './plot-types.ts';
 import type { PlotData, PlotView } from './plot-view.ts';
 import { unitView, SI_UNITS } from '../core/display-units.ts';
 import { timeRows } from './table-rows.ts';
-import { peakMarks } from './peak-marks.ts';
-import { crosshair } from './crosshair.ts';
-import { settlingMarks } from './settling-marks.ts';
+import type { ReadingKit } from './reading-kit.ts';
 import { ghostFooter, ghostPath } from './ghost-lines.ts';
 import { formatValue } from '../core/format.ts';
 
 /** Vertical distance between two series' direct labels, px. */
 const TAG_GAP = 16;
 
-export function timePlot(container: HTMLElement, spec: TimePlotSpec): PlotView {
+export function timePlot(container: HTMLElement, spec: TimePlotSpec, kit: ReadingKit): PlotView {
   const f = createPlotFrame(container, spec.title, { label: 'Time', unit: 's' }, spec.y);
   f.root.dataset.plot = spec.id;
   f.svg.classList.add('time-scrub');
@@ -39,10 +38,10 @@ export function timePlot(container: HTMLElement, spec: TimePlotSpec): PlotView {
     t.textContent = s.label;
     return t;
   }) : [];
-  const peaks = spec.series.length ? peakMarks(f, spec.series[0].channel) : null;
-  const settling = peaks ? settlingMarks(f, peaks.tools, spec.series[0].channel) : null;
+  const peaks = spec.series.length ? kit.peakMarks(f, spec.series[0].channel) : null;
+  const settling = peaks ? kit.settlingMarks(f, peaks.tools, spec.series[0].channel) : null;
   const extra = peaks ? (spec.tools ?? []).map((tool) => tool(f, peaks.tools)) : [];
-  const hair = crosshair(f);
+  const hair = kit.crosshair(f);
   let last: PlotData | null = null;
   let fy = 1, unit = spec.y.unit;
   return {

@@ -5,7 +5,7 @@
  * spacers for the rest and aria-rowcount/aria-rowindex for assistive technology, so opening a 10 000-row table
  * or scrolling it never blocks the page. Built when opened; refreshed after each solve while open.
  */
-import { msg } from '../core/i18n/messages.ts';
+import { msg } from '../core/i18n/tool-messages.ts';
 import { h, uid } from '../dom/html.ts';
 import { formatValue } from '../core/format.ts';
 import type { PlotView } from '../plots/plot-view.ts';

@@ -1,5 +1,5 @@
 /** The "Display" dialog: theme, display units and gridlines. None changes a parameter key or value. */
-import { msg } from '../core/i18n/messages.ts';
+import { msg } from '../core/i18n/tool-messages.ts';
 import { h, uid } from '../dom/html.ts';
 import { dialog } from '../ui/dialog.ts';
 import { THEMES, THEME_LABELS, type Theme } from './theme.ts';

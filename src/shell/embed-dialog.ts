@@ -1,5 +1,5 @@
 /** The "Embed" dialog: a copyable iframe snippet with the current parameters, hidden controls and locks. */
-import { msg } from '../core/i18n/messages.ts';
+import { msg } from '../core/i18n/tool-messages.ts';
 import { h, uid } from '../dom/html.ts';
 import { dialog } from '../ui/dialog.ts';
 import { symbolText } from '../ui/symbol.ts';

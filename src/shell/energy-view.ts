@@ -7,6 +7,7 @@ import { hasEnergyChannels } from '../core/energy-channels.ts';
 import type { PlotView } from '../plots/plot-view.ts';
 import { timePlot } from '../plots/time-plot.ts';
 import { energyBars } from '../plots/energy-bars.ts';
+import { deferredReadingKit } from './deferred-reading-kit.ts';
 
 export function energyViews(container: HTMLElement, channels: readonly ChannelDesc[]): PlotView[] {
   if (!hasEnergyChannels(channels.map((c) => c.key))) return [];
@@ -14,7 +15,7 @@ export function energyViews(container: HTMLElement, channels: readonly ChannelDe
     timePlot(container, {
       kind: 'time', id: 'energy', title: 'Energy', y: { label: 'Energy', unit: 'J' },
       series: [{ channel: 'KE', label: 'KE' }, { channel: 'PE', label: 'PE' }, { channel: 'Ediss', label: 'E_diss' }, { channel: 'Ein', label: 'E_in' }],
-    }),
+    }, deferredReadingKit),
     energyBars(container),
   ];
 }

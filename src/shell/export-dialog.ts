@@ -1,5 +1,5 @@
 /** The "Export" dialog: CSV of the time series, SVG and PNG of the scene and of each plot, all offline. */
-import { msg } from '../core/i18n/messages.ts';
+import { msg } from '../core/i18n/tool-messages.ts';
 import { h } from '../dom/html.ts';
 import { dialog } from '../ui/dialog.ts';
 import { exportCsv, exportShapeCsv } from '../core/export-csv.ts';

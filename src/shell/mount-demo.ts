@@ -23,12 +23,13 @@ import { buildPanels } from './build-panels.ts';
 import { urlWriter } from './url-sync.ts';
 import { installKeys } from './keys.ts';
 import { toolbar } from './toolbar.ts';
-import { displayDialog } from './display-dialog.ts';
+import type { DisplaySettings } from './display-dialog.ts';
 import { applyTheme, themeOf, type Theme } from './theme.ts';
 import { teachingPanel } from './teaching-panel.ts';
 import { describeState, liveDescription } from './scene-description.ts';
-import { attachDataTable } from './data-table.ts';
-import { installEmbedApi, postHeight } from './embed-api.ts';
+import { deferredDataTable } from './deferred-data-table.ts';
+import { deferredTool } from './deferred.ts';
+import { installDeferredEmbedApi } from './deferred-embed-api.ts';
 import type { ShellContext } from './context.ts';
 import { installCompactLayout } from './compact-layout.ts';
 import { createStore } from './store.ts';
@@ -39,7 +40,7 @@ import { installDragHandles, type DragHost } from './drag-handles.ts';
 import { installPlotScrub } from './plot-scrub.ts';
 import { installDotScrub } from './dot-scrub.ts';
 import { installPlotCrosshair } from './plot-crosshair.ts';
-import { keptRuns } from './kept-runs.ts';
+import { deferredKeptRuns } from './deferred-kept-runs.ts';
 import { h } from '../dom/html.ts';
 
 export type { DemoHandle } from './demo-handle.ts';
@@ -89,11 +90,11 @@ export function mountDemo(view: AnyView): DemoHandle {
   // Kept runs: solved once here, redrawn with the plots, carried in the URL (`keep`).
   const keptBar = h('div', { class: 'kept-bar', role: 'group', 'aria-label': 'Kept runs' });
   need('plots').before(keptBar);
-  const kept = keptRuns(model, keptBar, parsed.state.kept ?? [], () => store.params(), (runs) => {
+  const kept = deferredKeptRuns(model, keptBar, parsed.state.kept ?? [], () => store.params(), (runs) => {
     store.update({ kept: runs.length ? runs : undefined });
     redrawPlots(views, params(), solved);
     writeState();
-  });
+  }, () => redrawPlots(views, params(), solved));
   const readoutsBox = need('readouts');
   let ro!: Readouts;
   const buildReadouts = (): void => { ro = readoutsView(model.derived, units); readoutsBox.replaceChildren(ro.el); };
@@ -112,7 +113,7 @@ export function mountDemo(view: AnyView): DemoHandle {
   const views: BoundViews = {
     scene: view.scene.build(stage),
     plots,
-    tables: plots.map(attachDataTable),
+    tables: plots.map(deferredDataTable),
     panels: buildPanels(view.panels ?? [], need('plots'), readoutsBox, {
       setParams: (p) => setNow(p as Params),
       params,
@@ -217,7 +218,7 @@ export function mountDemo(view: AnyView): DemoHandle {
     status: (msg) => { need('status').textContent = msg; },
     refresh: () => { buildControls(); buildReadouts(); solved = recompute(model, views, params(), solved.t); },
   };
-  const display = displayDialog(() => ({ theme, units, grid }), (s) => {
+  const display = deferredTool((t) => t.displayDialog(() => ({ theme, units, grid }), (s: DisplaySettings) => {
     theme = s.theme;
     units = s.units;
     grid = s.grid;
@@ -227,8 +228,8 @@ export function mountDemo(view: AnyView): DemoHandle {
     ctx.refresh();
     refreshHandles();
     writeState();
-  });
-  toolbar(need('toolbar'), ctx, () => display.open());
+  }), ctx.status);
+  toolbar(need('toolbar'), ctx, () => display((d) => d.open()));
   // "Set it up" sets the prompt's parameters, then rewinds to t = 0, pauses and brings the drawing into view:
   // "press the button, then play" works wherever the page was.
   const setUp = (p: Params): void => {
@@ -245,8 +246,7 @@ export function mountDemo(view: AnyView): DemoHandle {
   installKeys(() => bar.el.querySelector<HTMLButtonElement>('[data-action="play"]')!.click());
   new ResizeObserver(() => redrawPlots(views, params(), solved)).observe(need('plots'));
   matchMedia('(prefers-color-scheme: dark)').addEventListener('change', () => redrawPlots(views, params(), solved));
-  const api = installEmbedApi(ctx, scheduler);
-  postHeight(api.parentOrigin);
+  installDeferredEmbedApi(ctx, scheduler);
   const reduced = matchMedia('(prefers-reduced-motion: reduce)').matches;
   if (parsed.state.t === null && !reduced && parsed.state.options.play !== '0') { clock.play(); showClock(); }
 

@@ -1,9 +1,11 @@
-/** The demo's toolbar: copy link, embed, export, display settings, fullscreen (or a new tab when not allowed). */
+/**
+ * The demo's toolbar: copy link, embed, export, display settings, fullscreen (or a new tab when not allowed).
+ * The Embed and Export dialogs are deferred tools (src/shell/deferred.ts), made on their first opening.
+ */
 import { h } from '../dom/html.ts';
 import { msg } from '../core/i18n/messages.ts';
 import { copyText, pageUrl } from './share-link.ts';
-import { embedDialog } from './embed-dialog.ts';
-import { exportDialog } from './export-dialog.ts';
+import { deferredTool } from './deferred.ts';
 import type { ShellContext } from './context.ts';
 
 export function toolbar(container: HTMLElement, ctx: ShellContext, openDisplay: () => void): void {
@@ -13,8 +15,8 @@ export function toolbar(container: HTMLElement, ctx: ShellContext, openDisplay: 
     return b;
   };
   const hidden = h('input', { type: 'text', class: 'visually-hidden', 'aria-hidden': 'true', tabindex: -1, readonly: true });
-  const embed = embedDialog(ctx);
-  const exp = exportDialog(ctx);
+  const embed = deferredTool((t) => t.embedDialog(ctx), ctx.status);
+  const exp = deferredTool((t) => t.exportDialog(ctx), ctx.status);
   const copy = btn(msg.copyLink, 'copy-link', async () => {
     const url = pageUrl(ctx.model, { ...ctx.page(), t: ctx.playing() ? null : ctx.t(), embed: false });
     const ok = await copyText(url, hidden);
@@ -34,7 +36,7 @@ export function toolbar(container: HTMLElement, ctx: ShellContext, openDisplay: 
     full.replaceWith(a);
     a.focus();
   };
-  container.append(copy, btn(msg.embed, 'embed', () => embed.open()), btn(msg.export, 'export', () => exp.open()), btn(msg.display, 'display', openDisplay), full, hidden);
+  container.append(copy, btn(msg.embed, 'embed', () => embed((d) => d.open())), btn(msg.export, 'export', () => exp((d) => d.open())), btn(msg.display, 'display', openDisplay), full, hidden);
   // Inside an iframe without allow="fullscreen", offer a new tab from the start.
   if (!document.fullscreenEnabled) {
     const url = pageUrl(ctx.model, { ...ctx.page(), embed: false, t: null });

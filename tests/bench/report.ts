@@ -94,8 +94,10 @@ export function textReport(r: Results): string {
   if (r.size) {
     const s = r.size;
     out.push('', 'Size (KB = 1000 bytes; gzip level 9)');
-    out.push(table(['page', 'JS raw', 'JS gzip', `≤${BUDGETS.js.limit}`, 'CSS raw', 'CSS gzip', 'HTML raw', 'HTML gzip'],
-      s.pages.map((p) => [p.page, kb(p.jsRaw), kb(p.jsGzip), p.page === 'index' ? '' : v(r, BUDGETS.js, p.page), kb(p.cssRaw), kb(p.cssGzip), kb(p.html.raw), kb(p.html.gzip)])));
+    out.push('JS gzip is what a page loads before its first frame; deferred is the tools script it loads on first use (src/shell/deferred.ts)');
+    out.push(table(['page', 'JS raw', 'JS gzip', `≤${BUDGETS.js.limit}`, 'deferred raw', 'deferred gzip', 'CSS raw', 'CSS gzip', 'HTML raw', 'HTML gzip'],
+      s.pages.map((p) => [p.page, kb(p.jsRaw), kb(p.jsGzip), p.page === 'index' ? '' : v(r, BUDGETS.js, p.page),
+        kb((p.deferred ?? []).reduce((a, x) => a + x.raw, 0)), kb((p.deferred ?? []).reduce((a, x) => a + x.gzip, 0)), kb(p.cssRaw), kb(p.cssGzip), kb(p.html.raw), kb(p.html.gzip)])));
     out.push(`dist: ${s.files} files, ${kb(s.totalBytes)} KB (fonts: ${s.fonts.files} files, ${kb(s.fonts.bytes)} KB); offline zip of this build ${(s.zipBytes / 1e6).toFixed(3)} MB (≤ ${BUDGETS.zip.limit} MB: ${v(r, BUDGETS.zip, 'offline zip')})` +
       (s.releaseZip ? `; ${s.releaseZip.file} on disk ${(s.releaseZip.bytes / 1e6).toFixed(3)} MB (${s.releaseZip.mtime})` : '; no release zip on disk'));
     for (const [page, c] of Object.entries(s.composition ?? {})) {
@@ -165,14 +167,14 @@ export function markdownSection(r: Results): string {
   lines.push('## Benchmark', '');
   lines.push('`npm run bench` (about 5–8 minutes) builds the site if it is out of date (into `VL_DIST`, default `dist/`), runs every built page in headless Chromium and every demo of the registry in Node, prints the tables below in more detail and writes every figure to `bench/results.json`. It never fails on a slow machine: budgets are printed as within / over. Options: `--only=size,latency,drag,animation,load,wp,heavy`, `--pages=free,beam`, `--build=auto|always|never`, `--profile` (profiles what dominates where a budget is over, on an unminified build), `--readme` (rewrites this section).', '');
   lines.push(`Latest run: ${machineLine(r)}.`, '');
-  lines.push(`| page | slider → update p95 (≤ ${BUDGETS.sync.limit} ms) | at ${r.settings.throttle}× CPU (≤ ${BUDGETS.sync4x.limit} ms) | → next frame p95 | animation script p95 (≤ ${BUDGETS.anim.limit} ms) | dropped frames / ${r.settings.animSeconds} s | JS gzip (≤ ${BUDGETS.js.limit} KB) | first frame file:// (≤ ${BUDGETS.load.limit} ms) | http |`);
+  lines.push(`| page | slider → update p95 (≤ ${BUDGETS.sync.limit} ms) | at ${r.settings.throttle}× CPU (≤ ${BUDGETS.sync4x.limit} ms) | → next frame p95 | animation script p95 (≤ ${BUDGETS.anim.limit} ms) | dropped frames / ${r.settings.animSeconds} s | JS gzip before the first frame (≤ ${BUDGETS.js.limit} KB) + deferred | first frame file:// (≤ ${BUDGETS.load.limit} ms) | http |`);
   lines.push('|---|---|---|---|---|---|---|---|---|');
   const n = (run: { changes: number }): string => (run.changes < r.settings.changes ? ` (n = ${run.changes})` : '');
   for (const p of r.pages.filter((x) => x.demo)) {
     const s = r.size?.pages.find((x) => x.page === p.page);
     const l = p.latency;
     lines.push(`| ${p.page} | ${l ? ok(BUDGETS.sync, p.page, f(l.normal.sync.p95)) + n(l.normal) : '–'} | ${l ? ok(BUDGETS.sync4x, p.page, f(l.throttled.sync.p95)) + n(l.throttled) : '–'} | ${l ? f(l.normal.frame.p95, 1) : '–'} | ` +
-      `${p.animation ? ok(BUDGETS.anim, p.page, f(p.animation.script.p95, 3)) : '–'} | ${p.animation ? `${p.animation.dropped} / ${p.animation.frames}` : '–'} | ${s ? ok(BUDGETS.js, p.page, kb(s.jsGzip)) : '–'} | ` +
+      `${p.animation ? ok(BUDGETS.anim, p.page, f(p.animation.script.p95, 3)) : '–'} | ${p.animation ? `${p.animation.dropped} / ${p.animation.frames}` : '–'} | ${s ? `${ok(BUDGETS.js, p.page, kb(s.jsGzip))} + ${kb((s.deferred ?? []).reduce((a, x) => a + x.gzip, 0))}` : '–'} | ` +
       `${p.load ? ok(BUDGETS.load, p.page, f(p.load.file.firstFrame.median, 0)) : '–'} | ${p.load ? f(p.load.http.firstFrame.median, 0) : '–'} |`);
   }
   const split = r.pages.filter((p) => p.latency?.normal.phases);

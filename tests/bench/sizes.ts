@@ -4,6 +4,8 @@
  * scripts/zip-dist.mjs writes: per file a 30-byte local header, a 46-byte central entry, the name twice and the
  * smaller of deflate level 9 and stored, plus a 22-byte end record), because that script always zips dist/ and
  * this build may live elsewhere (VL_DIST). The release/*.zip on disk is reported too.
+ * A page's JS is two figures: what its HTML loads before the first frame (`js`, the budgeted one) and the
+ * deferred tools' script its own script names and loads on first use (`deferred`, src/shell/deferred.ts).
  */
 import { existsSync, readdirSync, readFileSync, statSync } from 'node:fs';
 import { join, relative } from 'node:path';
@@ -16,8 +18,11 @@ export interface PageSize {
   html: FileSize;
   js: FileSize[];
   css: FileSize[];
+  /** The JS the page loads before its first frame: its HTML's `<script src>` files (the budgeted figure). */
   jsGzip: number;
   jsRaw: number;
+  /** The deferred tools' script(s) the page's scripts name, loaded on first use (not before the first frame). */
+  deferred: FileSize[];
   cssGzip: number;
   cssRaw: number;
 }
@@ -53,6 +58,20 @@ export function pageAssets(html: string): { js: string[]; css: string[] } {
   return { js, css };
 }
 
+/**
+ * The deferred tools' scripts that a page's scripts name (src/shell/deferred.ts: a file name in their own folder,
+ * tools-<hash>.js), as paths relative to the build; a name that no file of the build has is returned too (a test
+ * holds every name to an existing file).
+ */
+export function deferredScripts(dist: string, js: readonly string[]): string[] {
+  const out = new Set<string>();
+  for (const rel of js) {
+    const dir = rel.includes('/') ? rel.slice(0, rel.lastIndexOf('/') + 1) : '';
+    for (const m of readFileSync(join(dist, rel), 'utf8').matchAll(/["'`](tools-[A-Za-z0-9_-]+\.js)["'`]/g)) out.add(`${dir}${m[1]}`);
+  }
+  return [...out];
+}
+
 export function zipSize(dist: string, folder: string): number {
   let total = 22;
   for (const f of listFiles(dist)) {
@@ -69,8 +88,9 @@ export function buildSize(dist: string, root: string, version: string): BuildSiz
     const html = readFileSync(join(dist, f), 'utf8');
     const a = pageAssets(html);
     const js = a.js.map((r) => fileSize(dist, r)), css = a.css.map((r) => fileSize(dist, r));
+    const deferred = deferredScripts(dist, a.js).filter((r) => existsSync(join(dist, r))).map((r) => fileSize(dist, r));
     const sum = (xs: FileSize[], k: 'raw' | 'gzip'): number => xs.reduce((s, x) => s + x[k], 0);
-    pages.push({ page: f.replace(/\.html$/, ''), html: fileSize(dist, f), js, css, jsGzip: sum(js, 'gzip'), jsRaw: sum(js, 'raw'), cssGzip: sum(css, 'gzip'), cssRaw: sum(css, 'raw') });
+    pages.push({ page: f.replace(/\.html$/, ''), html: fileSize(dist, f), js, css, jsGzip: sum(js, 'gzip'), jsRaw: sum(js, 'raw'), deferred, cssGzip: sum(css, 'gzip'), cssRaw: sum(css, 'raw') });
   }
   const all = listFiles(dist);
   const fonts = all.filter((f) => /\.(woff2?|ttf|otf)$/.test(f));

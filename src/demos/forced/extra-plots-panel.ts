@@ -20,6 +20,7 @@ import type { forced } from './definition.ts';
 import { logGrid, magnificationCurves, magnificationMarkers } from './response-curves.ts';
 import { magnification, type Excitation } from '../../models/harmonic-force.ts';
 import { resonancePeak } from '../../models/harmonic-force-derived.ts';
+import { deferredReadingKit } from '../../shell/deferred-reading-kit.ts';
 
 type P = ParamsOfDemo<typeof forced>;
 type D = ForcedDerivedValues;
@@ -62,7 +63,7 @@ export const extraPlotsPanel: PanelSpec<P, D> = {
       kind: 'time', id: 'transient', title: 'Transient x − xs', y: { label: 'x − xs', unit: 'm' },
       series: [{ channel: 'xt', label: 'x − xs' }],
       refLines: () => [{ y: 0, label: '' }],
-    });
+    }, deferredReadingKit);
     const logM: PlotView = curvePlot(grid, {
       kind: 'curve', id: 'M-log', title: 'M on log axes',
       x: { label: 'Frequency ratio r = Ω/ωn', unit: '', scale: 'log' }, y: { label: 'M', unit: '', scale: 'log' },

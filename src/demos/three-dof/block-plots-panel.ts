@@ -11,6 +11,7 @@ import { timePlot } from '../../plots/time-plot.ts';
 import { sampleTrajectory } from '../../plots/sampled.ts';
 import { SI_UNITS } from '../../core/display-units.ts';
 import type { ChainDemoParams, ChainDerived } from '../shared/dof-chain-definition.ts';
+import { deferredReadingKit } from '../../shell/deferred-reading-kit.ts';
 
 type P = ChainDemoParams<1 | 2 | 3>;
 
@@ -25,7 +26,7 @@ export const blockPlotsPanel: PanelSpec<P, ChainDerived> = {
     const plots: PlotView[] = [1, 2, 3].map((i) => timePlot(grid, {
       kind: 'time', id: `x${i}-alone`, title: `Block ${i}`, y: { label: `x${'₀₁₂₃'[i]}`, unit: 'm' },
       series: [{ channel: `x${i}`, label: `x${'₀₁₂₃'[i]}` }],
-    }));
+    }, deferredReadingKit));
     let last: PlotData | null = null;
     let lastFrame: Frame | null = null;
     const redraw = (): void => {
