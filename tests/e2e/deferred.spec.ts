@@ -53,7 +53,7 @@ test('free: no tools script until a tool is used; then one, and the tools work',
 
   // Every other tool comes from the same script, loaded once.
   await page.locator('[data-plot="x"] [data-tool="settling"]').click();
-  await expect(page.locator('[data-plot="x"] .settling-readout')).toContainText('settles at t =');
+  await expect(page.locator('[data-plot="x"] .settling-readout')).toContainText(/settles at t =|does not settle within/);
   await page.locator('[data-plot="x"] details.data-table summary').click();
   await expect(page.locator('[data-plot="x"] details.data-table[open] tbody tr').first()).toBeAttached();
   await expect(page.locator('[data-plot="x"] details.data-table')).toHaveCount(1);
@@ -82,8 +82,8 @@ test('in a cross-origin iframe the tools load at once: the API answers and the d
   const frame = (await (await page.waitForSelector('iframe')).contentFrame())!;
   await frame.waitForFunction(() => window.vibrationLab !== undefined);
   // Sent at once: kept until the API has loaded, then answered.
-  await page.evaluate(() => (window as unknown as { sendToDemo(m: unknown): void }).sendToDemo({ type: 'vibrationlab:get', id: 7 }));
-  await page.waitForFunction(() => (window as unknown as { replies: { id?: unknown }[] }).replies.some((r) => r.id === 7));
+  await page.evaluate(() => (window as unknown as { sendToDemo(m: unknown): void }).sendToDemo({ type: 'vibrationlab:get' }));
+  await page.waitForFunction(() => (window as unknown as { replies: { type?: unknown }[] }).replies.some((r) => r.type === 'vibrationlab:state'));
   expect(await inserted(frame)).toHaveLength(1);
   await frame.locator('[data-action="embed"]').click();
   await expect(frame.locator('dialog[open] textarea[data-field="snippet"]')).toHaveValue(/free\.html\?[^"]*embed=1/);

@@ -12,7 +12,7 @@ import { createPlotFrame, extent } from '../../plots/plot-frame.ts';
 import { linePath } from '../../plots/line-path.ts';
 import { seriesStyle, type SeriesStyle } from '../../plots/series-style.ts';
 import { sampleTrajectory } from '../../plots/sampled.ts';
-import { attachDataTable } from '../../shell/data-table.ts';
+import { deferredDataTable } from '../../shell/deferred-data-table.ts';
 import { setAttrs, svgEl } from '../../dom/svg.ts';
 import { h, uid } from '../../dom/html.ts';
 import { formatValue } from '../../core/format.ts';
@@ -101,7 +101,7 @@ export const displacementPlot: PanelSpec<FrictionDemoParams, D['values']> = {
     let lastT = 0;
     let width = 0;
     const view = { id: 'x', root: f.root, update() {}, cursor() {}, table };
-    const tableView = attachDataTable(view);
+    const tableView = deferredDataTable(view);
 
     function table(): { header: string[]; rows: number[][] } {
       const on = box.checked && drawn?.eq;
