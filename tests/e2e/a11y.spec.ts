@@ -70,10 +70,11 @@ for (const id of demoPages) {
     await page.locator('[data-action="reset-params"]').focus();
     await page.keyboard.press('Enter');
     expect(await page.evaluate(() => JSON.stringify(window.vibrationLab!.state().params))).toBe(before);
-    // Export dialog opens and closes by keyboard, focus lands inside it.
+    // Export dialog opens and closes by keyboard, focus lands inside it (the first opening waits for the deferred
+    // tools' script, src/shell/deferred.ts).
     await page.locator('[data-action="export"]').focus();
     await page.keyboard.press('Enter');
-    expect(await page.evaluate(() => document.activeElement?.closest('dialog[open]') !== null)).toBe(true);
+    await expect.poll(() => page.evaluate(() => document.activeElement?.closest('dialog[open]') !== null)).toBe(true);
     await page.keyboard.press('Escape');
     expect(await page.locator('dialog[open]').count()).toBe(0);
     // Focus is visible: the focused control has an outline.
