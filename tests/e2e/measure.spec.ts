@@ -39,10 +39,17 @@ for (const model of demos) {
   const changed = model.params.find((d): d is NumberParam => d.kind === 'number' && d.key !== 'tEnd' && !d.integer);
   test(`${model.id}: a kept run survives a parameter change, and the crosshair reads every series`, async ({ page, log }) => {
     void log;
+    // The first press of Keep loads the deferred tools: held back until the parameters have changed, so the run
+    // kept must be the one shown at the press, not the one shown when the tools arrive.
+    let release!: () => void;
+    const held = new Promise<void>((r) => { release = r; });
+    await page.route(/\/assets\/tools-[^/]*\.js$/, async (route) => { await held; await route.continue(); });
     await openDemo(page, model.id);
     await page.click('[data-action="keep-run"]');
     expect(changed, 'a number parameter to change').toBeTruthy();
     await page.evaluate(([k, v]) => window.vibrationLab!.setParams({ [k]: v }), [changed!.key, nextValue(changed!)] as const);
+    release();
+    await expect(page.locator('.kept-status')).toHaveText('1 kept');
     // Every time, phase and curve plot of the page, the demo panels' own plots included (their optional ones
     // switched on first, after the change, so they are first drawn with the kept run already there). Left out: the
     // views of one instant (the energy bars, the chain's shape and energy per mode at the scrubber's time).
