@@ -1,7 +1,7 @@
 /**
  * Run sizes and the fast-check settings of the registry-generated property tests.
  *   npm test / npx vitest run tests/properties   a few hundred cases per model (the whole folder well under a minute)
- *   npm run test:full  (VL_FULL=1)                   at least 10 000 cases per model
+ *   npm run test:full  (VL_FULL=1)                   at least 2 000 cases per property (about 10 × npm test's)
  *   VL_RUNS=<n>                                      n cases per property (e.g. a quick deeper look)
  *   VL_SEED=<seed> [VL_PATH=<path>]                  replay a failure (both are printed with it)
  *   VL_EXTREME=1                                     the extreme tier (down to the smallest subnormal)
@@ -14,11 +14,17 @@ import { expect } from 'vitest';
 
 export const FULL = process.env.VL_FULL === '1';
 
-/** Cases per property: `ordinary` in npm test, at least 10 000 (or `full`) with VL_FULL=1, or VL_RUNS. */
-export function runs(ordinary: number, full = 10_000): number {
+/**
+ * Cases per property: `ordinary` in npm test, at least FULL_RUNS (or `full`) with VL_FULL=1, or VL_RUNS.
+ * FULL_RUNS was 10 000: a run that took hours on the 2-core machines here (free's solve property alone 550 s
+ * on a busy one) and so was never finished. 2 000, from fresh seeds each time, is a run that ends; VL_RUNS goes
+ * deeper on purpose.
+ */
+export const FULL_RUNS = 2_000;
+export function runs(ordinary: number, full = FULL_RUNS): number {
   const forced = Number(process.env.VL_RUNS);
   if (Number.isInteger(forced) && forced > 0) return forced;
-  return FULL ? Math.max(10_000, full) : ordinary;
+  return FULL ? Math.max(FULL_RUNS, full) : ordinary;
 }
 
 /** The per-test timeout (ms): vitest's 60 s normally, two hours in the full run. */
