@@ -15,11 +15,19 @@ export const BUDGETS = {
   // A drag's move updates in the next frame's solve: that update is held to the slider's budget.
   drag: { id: 'drag', what: 'drag pointer move → end of the update it causes (body and marker), p95, unthrottled', limit: 4, unit: 'ms' },
   sync4x: { id: 'sync4x', what: 'slider input → the work it causes (its listeners and the update in the next frame), p95, 4× CPU throttling', limit: 16, unit: 'ms' },
-  anim: { id: 'anim', what: 'animation script time per frame, p95', limit: 2, unit: 'ms' },
+  anim: { id: 'anim', what: 'animation script time per frame, p95', limit: 1, unit: 'ms' },
   js: { id: 'js', what: 'JS per demo page, gzip', limit: 40, unit: 'KB' },
   zip: { id: 'zip', what: 'offline zip', limit: 1.5, unit: 'MB' },
   load: { id: 'load', what: 'first frame from file://, median of loads', limit: 300, unit: 'ms' },
 } as const satisfies Record<string, BudgetDef>;
+
+/** Issue 14: the simplest pages' slider update is held to half the budget. */
+export const STRICT_SYNC_PAGES: readonly string[] = ['free', 'pulse', 'base', 'pendulum', 'beam'];
+
+/** The slider update's budget for a page: 4 ms, 2 ms on the simplest pages. */
+export function syncBudget(page: string): BudgetDef {
+  return STRICT_SYNC_PAGES.includes(page) ? { ...BUDGETS.sync, limit: BUDGETS.sync.limit / 2 } : BUDGETS.sync;
+}
 
 export interface Verdict {
   budget: string;

@@ -15,7 +15,7 @@ import { heaviestInSliders, heaviestValid, measureCost, NAMED_CASES } from './he
 import { workPrecision } from './work-precision.ts';
 import { buildSize, pageAssets } from './sizes.ts';
 import { machine, currentLoad } from './machine.ts';
-import { BUDGETS, verdict, type Verdict } from './budgets.ts';
+import { BUDGETS, syncBudget, verdict, type Verdict } from './budgets.ts';
 import { sig } from './stats.ts';
 import { calibrate } from './calibration.ts';
 import type { BenchOptions, DemoHeavy, PageResult, Results } from './results.ts';
@@ -45,7 +45,7 @@ function verdicts(r: Results): Verdict[] {
   const v: Verdict[] = [];
   for (const p of r.pages) {
     if (p.latency) {
-      v.push(verdict(BUDGETS.sync, p.page, sig(p.latency.normal.sync.p95)));
+      v.push(verdict(syncBudget(p.page), p.page, sig(p.latency.normal.sync.p95)));
       v.push(verdict(BUDGETS.sync4x, p.page, sig(p.latency.throttled.sync.p95)));
     }
     for (const d of [p.drag?.object, p.drag?.marker]) if (d) v.push(verdict(BUDGETS.drag, `${p.page} (${d.key})`, sig(d.update.p95)));

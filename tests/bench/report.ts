@@ -1,5 +1,5 @@
 /** The bench's readable output: plain-text tables for stdout and a Markdown section for the README. */
-import { BUDGETS, mark, type BudgetDef, type Verdict } from './budgets.ts';
+import { BUDGETS, STRICT_SYNC_PAGES, mark, type BudgetDef, type Verdict } from './budgets.ts';
 import type { Results } from './results.ts';
 import type { Summary } from './stats.ts';
 import { dragMarkdown, dragText } from './drag-report.ts';
@@ -167,7 +167,7 @@ export function markdownSection(r: Results): string {
   lines.push('## Benchmark', '');
   lines.push('`npm run bench` (about 5–8 minutes) builds the site if it is out of date (into `VL_DIST`, default `dist/`), runs every built page in headless Chromium and every demo of the registry in Node, prints the tables below in more detail and writes every figure to `bench/results.json`. It never fails on a slow machine: budgets are printed as within / over. Options: `--only=size,latency,drag,animation,load,wp,heavy`, `--pages=free,beam`, `--build=auto|always|never`, `--profile` (profiles what dominates where a budget is over, on an unminified build), `--readme` (rewrites this section).', '');
   lines.push(`Latest run: ${machineLine(r)}.`, '');
-  lines.push(`| page | slider → update p95 (≤ ${BUDGETS.sync.limit} ms) | at ${r.settings.throttle}× CPU (≤ ${BUDGETS.sync4x.limit} ms) | → next frame p95 | animation script p95 (≤ ${BUDGETS.anim.limit} ms) | dropped frames / ${r.settings.animSeconds} s | JS gzip before the first frame (≤ ${BUDGETS.js.limit} KB) + deferred | first frame file:// (≤ ${BUDGETS.load.limit} ms) | http |`);
+  lines.push(`| page | slider → update p95 (≤ ${BUDGETS.sync.limit} ms; ≤ ${BUDGETS.sync.limit / 2} on ${STRICT_SYNC_PAGES.join(', ')}) | at ${r.settings.throttle}× CPU (≤ ${BUDGETS.sync4x.limit} ms) | → next frame p95 | animation script p95 (≤ ${BUDGETS.anim.limit} ms) | dropped frames / ${r.settings.animSeconds} s | JS gzip before the first frame (≤ ${BUDGETS.js.limit} KB) + deferred | first frame file:// (≤ ${BUDGETS.load.limit} ms) | http |`);
   lines.push('|---|---|---|---|---|---|---|---|---|');
   const n = (run: { changes: number }): string => (run.changes < r.settings.changes ? ` (n = ${run.changes})` : '');
   for (const p of r.pages.filter((x) => x.demo)) {
