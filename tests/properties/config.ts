@@ -18,7 +18,7 @@ export const FULL = process.env.VL_FULL === '1';
  * Cases per property: `ordinary` in npm test, at least FULL_RUNS (or `full`) with VL_FULL=1, or VL_RUNS.
  * FULL_RUNS was 10 000: a run that took hours on the 2-core machines here (free's solve property alone 550 s
  * on a busy one) and so was never finished. 2 000, from fresh seeds each time, is about 10 × npm test's cases
- * (still most of an hour here); VL_RUNS goes deeper on purpose.
+ * (23 minutes here, beside another run); VL_RUNS goes deeper on purpose.
  */
 export const FULL_RUNS = 2_000;
 export function runs(ordinary: number, full = FULL_RUNS): number {
